@@ -1,0 +1,5 @@
+file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(trajkit ${app_sources})
+target_link_libraries(trajkit PRIVATE trajkit::io CLI11::CLI11)
+target_compile_definitions(trajkit PRIVATE TRAJKIT_VERSION="${PROJECT_VERSION}")
+target_compile_options(trajkit PRIVATE -Wall -Wextra)

@@ -1,0 +1,38 @@
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+#include "commands.hpp"
+#include "trajkit/core/error.hpp"
+#include "trajkit/io/robot_file.hpp"
+
+namespace trajkit::cli {
+
+VecX parseNumberList(const std::string& text, const std::string& option, int n, bool degrees) {
+  std::vector<double> values;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    while (used < item.size() && item[used] == ' ') ++used;
+    if (item.empty() || used != item.size() || !std::isfinite(v))
+      throwBadInput(option + ": expected comma-separated finite numbers, got '" + item + "' in '" + text + "'");
+    values.push_back(degrees ? v * M_PI / 180.0 : v);
+  }
+  if (n >= 0 && static_cast<int>(values.size()) != n)
+    throwBadInput(option + ": expected " + std::to_string(n) + " comma-separated numbers, got " +
+                  std::to_string(values.size()));
+  return Eigen::Map<const VecX>(values.data(), static_cast<Eigen::Index>(values.size()));
+}
+
+Robot robotArgument(const std::string& nameOrPath) { return loadRobot(nameOrPath); }
+
+void printJson(const std::string& jsonText) { std::cout << jsonText << "\n"; }
+
+}  // namespace trajkit::cli

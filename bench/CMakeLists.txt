@@ -1,0 +1,20 @@
+# Google Benchmark programs; each compares trajkit with a peer in the same run.
+add_library(trajkit_bench_deps INTERFACE)
+foreach(module IN LISTS TRAJKIT_ENABLED_MODULES)
+  target_link_libraries(trajkit_bench_deps INTERFACE trajkit::${module})
+endforeach()
+if(TARGET trajkit_io_model)
+  target_link_libraries(trajkit_bench_deps INTERFACE trajkit::io_model)
+endif()
+target_link_libraries(trajkit_bench_deps INTERFACE trajkit_kdl benchmark::benchmark)
+
+# bench_<module>.cpp is built when <module> is.
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(src IN LISTS bench_sources)
+  get_filename_component(name ${src} NAME_WE)
+  string(REGEX REPLACE "^bench_" "" module ${name})
+  if(module IN_LIST TRAJKIT_ENABLED_MODULES)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE trajkit_bench_deps)
+  endif()
+endforeach()

@@ -1,0 +1,1 @@
+trajkit_add_module(core DEPS Eigen3::Eigen)

@@ -1,0 +1,61 @@
+#pragma once
+// Results of a solved problem, collected in memory and written only when the whole solve has
+// succeeded: every file goes to a temporary name in the output directory and is renamed into
+// place, so a failed or interrupted run leaves no partial or corrupt file behind.
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "trajkit/core/types.hpp"
+
+namespace trajkit::io {
+
+/// A CSV table: a header row (names with units, e.g. "q1_rad") and rows of numbers.
+struct Table {
+  std::vector<std::string> header;
+  MatX rows;
+};
+
+/// A line plot drawn by gnuplot from one of the output tables (PNG), when gnuplot is present.
+struct Plot {
+  std::string file;                ///< e.g. "q.png"
+  std::string title;
+  std::string table;               ///< file name of the table that holds the data
+  int x_column = 0;                ///< 0-based column index in the table
+  std::vector<int> y_columns;      ///< 0-based column indices
+  std::string xlabel = "t [s]";
+  std::string ylabel;
+};
+
+class Output {
+ public:
+  /// result.json
+  nlohmann::json& result() { return result_; }
+  void addTable(const std::string& file, Table table);
+  void addText(const std::string& file, std::string content);
+  void addPlot(Plot plot);
+
+  const std::vector<std::pair<std::string, Table>>& tables() const { return tables_; }
+
+  /// Writes result.json, the tables, texts and (if `plots` and gnuplot is found) the plots
+  /// into `dir` (created if needed). Returns the names of the files written.
+  std::vector<std::string> write(const std::filesystem::path& dir, bool plots) const;
+
+ private:
+  nlohmann::json result_ = nlohmann::json::object();
+  std::vector<std::pair<std::string, Table>> tables_;
+  std::vector<std::pair<std::string, std::string>> texts_;
+  std::vector<Plot> plots_;
+};
+
+/// Full-precision CSV text of a table (17 significant digits: round-trips doubles).
+std::string toCsv(const Table& table);
+/// A JSON array of arrays from a matrix / a JSON array from a vector.
+nlohmann::json toJson(const MatX& m);
+nlohmann::json toJson(const VecX& v);
+/// Writes `content` to `path` atomically (temporary file in the same directory + rename).
+void writeFileAtomically(const std::filesystem::path& path, const std::string& content);
+
+}  // namespace trajkit::io

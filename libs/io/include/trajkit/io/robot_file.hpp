@@ -1,0 +1,30 @@
+#pragma once
+// Robot files (data/robots/*.yaml) and the built-in catalogue. The catalogue is the set of
+// data/robots files compiled into the program, so a catalogue robot and its file are one thing.
+#include <string>
+#include <vector>
+
+#include "trajkit/model/robot.hpp"
+
+namespace trajkit {
+
+namespace io { class Value; }
+
+struct CatalogueEntry {
+  std::string name;
+  std::string description;
+  int dof = 0;
+};
+
+/// A catalogue name ("puma560"), a concatenation of names ("stanford_arm+euler_wrist") or the
+/// path of a robot file. Throws BadInput naming the file, line and key on any error.
+Robot loadRobot(const std::string& nameOrPath);
+
+/// Parses a robot from YAML text; `file` names it in error messages.
+Robot parseRobot(const std::string& yamlText, const std::string& file);
+/// Parses a robot from an already-read YAML value (a robot file, or a problem file's `robot:` map).
+Robot parseRobot(const io::Value& value);
+
+std::vector<CatalogueEntry> catalogue();
+
+}  // namespace trajkit

@@ -1,0 +1,15 @@
+#pragma once
+// One function per problem kind, each in its own file of this folder.
+#include <vector>
+
+#include "trajkit/io/problem.hpp"
+
+namespace trajkit::io {
+
+ProblemKind kinematicsFkKind();
+ProblemKind kinematicsIkKind();
+
+/// The registry, in listing order (problem_kinds.cpp).
+std::vector<ProblemKind> allProblemKinds();
+
+}  // namespace trajkit::io

@@ -1,0 +1,11 @@
+#include "kinds.hpp"
+
+namespace trajkit::io {
+
+std::vector<ProblemKind> allProblemKinds() {
+  return {
+      kinematicsFkKind(),
+  };
+}
+
+}  // namespace trajkit::io

@@ -1,0 +1,276 @@
+#include "trajkit/io/yaml_value.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <Eigen/LU>
+#include <Eigen/SVD>
+
+#include "trajkit/core/rotation.hpp"
+
+namespace trajkit::io {
+namespace {
+
+std::string joinChoices(std::initializer_list<const char*> items) {
+  std::string out;
+  for (const char* s : items) {
+    if (!out.empty()) out += ", ";
+    out += s;
+  }
+  return out;
+}
+
+std::string describe(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Null: return "nothing";
+    case YAML::NodeType::Scalar: return "'" + n.Scalar() + "'";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Map: return "a map";
+    default: return "an undefined value";
+  }
+}
+
+}  // namespace
+
+Value::Value(YAML::Node node, std::shared_ptr<const std::string> file, std::string key, YAML::Mark mark)
+    : node_(std::move(node)), file_(std::move(file)), key_(std::move(key)), mark_(mark) {}
+
+Value Value::parse(const std::string& text, const std::string& file) {
+  auto name = std::make_shared<const std::string>(file);
+  try {
+    YAML::Node root = YAML::Load(text);
+    if (!root.IsMap())
+      throwBadInput("expected a YAML map of keys at the top level, got " + describe(root), {file, 1, 1, ""});
+    return Value(root, name, "", root.Mark());
+  } catch (const YAML::Exception& e) {
+    throwBadInput("YAML syntax error: " + e.msg, {file, e.mark.line + 1, e.mark.column + 1, ""});
+  }
+}
+
+Value Value::load(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throwBadInput("cannot read file (does it exist?)", {path, 0, 0, ""});
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return parse(buffer.str(), path);
+}
+
+SourceLocation Value::where() const {
+  SourceLocation w{*file_, 0, 0, key_};
+  if (mark_.line >= 0) {
+    w.line = mark_.line + 1;
+    w.column = mark_.column + 1;
+  }
+  return w;
+}
+
+void Value::fail(const std::string& message) const { throwBadInput(message, where()); }
+
+std::string Value::childKey(const std::string& k) const { return key_.empty() ? k : key_ + "." + k; }
+
+void Value::allowKeys(std::initializer_list<const char*> allowed) const {
+  allowKeys(std::vector<std::string>(allowed.begin(), allowed.end()));
+}
+
+void Value::allowKeys(const std::vector<std::string>& allowed) const {
+  if (!node_.IsMap()) fail("expected a map, got " + describe(node_));
+  for (const auto& kv : node_) {
+    const std::string k = kv.first.as<std::string>();
+    bool ok = false;
+    for (const std::string& a : allowed) ok = ok || k == a;
+    if (!ok) {
+      const YAML::Mark m = kv.first.Mark();
+      std::string names;
+      for (const std::string& a : allowed) names += (names.empty() ? "" : ", ") + a;
+      throwBadInput("unknown key '" + k + "' (expected one of: " + names + ")",
+                    {*file_, m.line + 1, m.column + 1, childKey(k)});
+    }
+  }
+}
+
+bool Value::has(const std::string& key) const { return node_.IsMap() && node_[key].IsDefined(); }
+
+std::optional<Value> Value::find(const std::string& key) const {
+  if (!node_.IsMap()) fail("expected a map, got " + describe(node_));
+  YAML::Node child = node_[key];
+  if (!child.IsDefined()) return std::nullopt;
+  const YAML::Mark m = child.Mark().line >= 0 ? child.Mark() : mark_;
+  return Value(child, file_, childKey(key), m);
+}
+
+Value Value::at(const std::string& key, const std::string& what) const {
+  std::optional<Value> v = find(key);
+  if (!v) throwBadInput("missing key '" + key + "' (expected " + what + ")", {*file_, where().line, where().column, childKey(key)});
+  return *v;
+}
+
+std::vector<Value> Value::list() const {
+  if (!node_.IsSequence()) fail("expected a list, got " + describe(node_));
+  std::vector<Value> out;
+  for (std::size_t i = 0; i < node_.size(); ++i) {
+    YAML::Node child = node_[i];
+    out.push_back(Value(child, file_, key_ + "[" + std::to_string(i) + "]",
+                        child.Mark().line >= 0 ? child.Mark() : mark_));
+  }
+  return out;
+}
+
+std::vector<Value> Value::list(std::size_t min_size) const {
+  std::vector<Value> out = list();
+  if (out.size() < min_size) fail("expected a list of at least " + std::to_string(min_size) + " entries, got " + std::to_string(out.size()));
+  return out;
+}
+
+double Value::number() const {
+  if (!node_.IsScalar()) fail("expected a number, got " + describe(node_));
+  const std::string& s = node_.Scalar();
+  // yaml-cpp's as<double> accepts ".inf"/".nan"; trajkit inputs must be finite.
+  double v = 0;
+  std::size_t used = 0;
+  try {
+    v = std::stod(s, &used);
+  } catch (const std::exception&) {
+    fail("expected a number, got '" + s + "'");
+  }
+  if (used != s.size()) fail("expected a number, got '" + s + "'");
+  if (!std::isfinite(v)) fail("expected a finite number, got '" + s + "'");
+  return v;
+}
+
+double Value::positive() const {
+  const double v = number();
+  if (!(v > 0)) fail("expected a positive number, got " + node_.Scalar());
+  return v;
+}
+
+double Value::nonNegative() const {
+  const double v = number();
+  if (v < 0) fail("expected a non-negative number, got " + node_.Scalar());
+  return v;
+}
+
+int Value::integer() const {
+  const double v = number();
+  if (v != std::floor(v) || std::abs(v) > 2e9) fail("expected an integer, got " + node_.Scalar());
+  return static_cast<int>(v);
+}
+
+bool Value::boolean() const {
+  if (node_.IsScalar()) {
+    const std::string& s = node_.Scalar();
+    if (s == "true") return true;
+    if (s == "false") return false;
+  }
+  fail("expected true or false, got " + describe(node_));
+}
+
+std::string Value::string() const {
+  if (!node_.IsScalar()) fail("expected a string, got " + describe(node_));
+  return node_.Scalar();
+}
+
+std::string Value::choice(std::initializer_list<const char*> choices) const {
+  const std::string s = node_.IsScalar() ? node_.Scalar() : std::string();
+  for (const char* c : choices)
+    if (node_.IsScalar() && s == c) return s;
+  fail("expected one of: " + joinChoices(choices) + "; got " + describe(node_));
+}
+
+double Value::angle() const {
+  if (node_.IsMap()) {
+    allowKeys({"deg"});
+    return at("deg", "an angle in degrees").number() * M_PI / 180.0;
+  }
+  if (!node_.IsScalar()) fail("expected an angle in radians, or {deg: <number>}, got " + describe(node_));
+  return number();
+}
+
+VecX Value::vector(int n) const {
+  if (!node_.IsSequence()) {
+    fail(n >= 0 ? "expected a list of " + std::to_string(n) + " numbers, got " + describe(node_)
+                : "expected a list of numbers, got " + describe(node_));
+  }
+  std::vector<Value> items = list();
+  if (n >= 0 && static_cast<int>(items.size()) != n)
+    fail("expected a list of " + std::to_string(n) + " numbers, got " + std::to_string(items.size()));
+  VecX v(items.size());
+  for (std::size_t i = 0; i < items.size(); ++i) v[i] = items[i].number();
+  return v;
+}
+
+VecX Value::angles(int n) const {
+  if (node_.IsMap()) {
+    allowKeys({"deg"});
+    return at("deg", "a list of angles in degrees").vector(n) * (M_PI / 180.0);
+  }
+  if (!node_.IsSequence())
+    fail("expected a list of angles in radians, or {deg: [...]}, got " + describe(node_));
+  return vector(n);
+}
+
+MatX Value::matrix(int rows, int cols) const {
+  const std::string shape = rows >= 0 && cols >= 0
+                                ? "a " + std::to_string(rows) + "x" + std::to_string(cols) + " matrix as a list of rows"
+                                : "a matrix as a list of rows";
+  if (!node_.IsSequence()) fail("expected " + shape + ", got " + describe(node_));
+  std::vector<Value> r = list();
+  if ((rows >= 0 && static_cast<int>(r.size()) != rows) || r.empty())
+    fail("expected " + shape + ", got " + std::to_string(r.size()) + " rows");
+  const int c = cols >= 0 ? cols : static_cast<int>(r[0].isSequence() ? r[0].list().size() : 0);
+  MatX m(r.size(), c);
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    if (!r[i].isSequence() || static_cast<int>(r[i].list().size()) != c)
+      r[i].fail("expected " + shape + ": every row a list of " + std::to_string(c) + " numbers");
+    m.row(i) = r[i].vector(c).transpose();
+  }
+  return m;
+}
+
+Mat3 Value::rotation() const {
+  if (node_.IsMap()) {
+    allowKeys({"rpy", "euler_zyz", "axis", "angle"});
+    if (auto v = find("rpy")) {  // Rz(φ) Ry(θ) Rx(ψ)   (1.81)
+      const VecX a = v->angles(3);
+      return rotZ(a[0]) * rotY(a[1]) * rotX(a[2]);
+    }
+    if (auto v = find("euler_zyz")) {  // Rz(φ) Ry(θ) Rz(ψ)   (1.65)
+      const VecX a = v->angles(3);
+      return rotZ(a[0]) * rotY(a[1]) * rotZ(a[2]);
+    }
+    const Value axis = at("axis", "a unit rotation axis [x, y, z]");
+    Vec3 t = axis.vector(3);
+    if (std::abs(t.norm() - 1.0) > 1e-6) axis.fail("expected a unit axis vector (norm 1), got norm " + std::to_string(t.norm()));
+    return rotAxis<double>(t.normalized(), at("angle", "a rotation angle").angle());
+  }
+  const Mat3 r = matrix(3, 3);
+  const double orth = (r.transpose() * r - Mat3::Identity()).norm();
+  if (orth > 1e-6 || r.determinant() < 0)
+    fail("rotation is not orthonormal with determinant +1 (|RᵀR − I| = " + std::to_string(orth) +
+         ", det = " + std::to_string(r.determinant()) + ")");
+  // Re-orthonormalise what was accepted so that 9-digit inputs become exact rotations.
+  Eigen::JacobiSVD<Mat3> svd(r, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  return svd.matrixU() * svd.matrixV().transpose();
+}
+
+Frame Value::frame() const {
+  if (node_.IsScalar() && node_.Scalar() == "identity") return Frame::Identity();
+  if (node_.IsMap()) {
+    allowKeys({"p", "R"});
+    Frame f;
+    if (auto p = find("p")) f.p = p->vector(3);
+    if (auto r = find("R")) f.R = r->rotation();
+    return f;
+  }
+  if (!node_.IsSequence()) fail("expected a frame: a 4x4 matrix, {p: [x,y,z], R: rotation} or identity; got " + describe(node_));
+  const MatX m = matrix(4, 4);
+  if ((m.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).norm() > 1e-12) fail("expected the last row of a homogeneous matrix to be [0, 0, 0, 1]");
+  const Mat3 r = m.topLeftCorner<3, 3>();
+  const double orth = (r.transpose() * r - Mat3::Identity()).norm();
+  if (orth > 1e-6 || r.determinant() < 0)
+    fail("rotation part is not orthonormal with determinant +1 (|RᵀR − I| = " + std::to_string(orth) + ")");
+  Eigen::JacobiSVD<Mat3> svd(r, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  return Frame(svd.matrixU() * svd.matrixV().transpose(), m.topRightCorner<3, 1>());
+}
+
+}  // namespace trajkit::io

@@ -1,0 +1,142 @@
+#include "trajkit/io/output.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "trajkit/core/error.hpp"
+
+namespace trajkit::io {
+namespace {
+
+std::string uniqueSuffix() {
+  static std::mt19937_64 rng(std::random_device{}() ^ static_cast<unsigned>(::getpid()));
+  return std::to_string(::getpid()) + "-" + std::to_string(rng() % 1000000007ULL);
+}
+
+bool gnuplotAvailable() {
+  static const bool available = std::system("command -v gnuplot >/dev/null 2>&1") == 0;
+  return available;
+}
+
+std::string quoted(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+// Draws one plot; a gnuplot failure loses the plot, never the results.
+bool drawPlot(const std::filesystem::path& dir, const Plot& plot, const Table& table) {
+  const std::filesystem::path png = dir / plot.file;
+  const std::filesystem::path tmp = dir / ("." + plot.file + ".tmp-" + uniqueSuffix());
+  std::ostringstream script;
+  script << "set terminal png size 960,600 noenhanced\n"
+         << "set output " << quoted(tmp.string()) << "\n"
+         << "set datafile separator ','\n"
+         << "set title " << quoted(plot.title) << "\n"
+         << "set xlabel " << quoted(plot.xlabel) << "\n"
+         << "set ylabel " << quoted(plot.ylabel) << "\n"
+         << "set grid\nset key outside right\n"
+         << "plot ";
+  const std::filesystem::path data = dir / plot.table;
+  for (std::size_t k = 0; k < plot.y_columns.size(); ++k) {
+    const int y = plot.y_columns[k];
+    script << (k ? ", " : "") << quoted(data.string()) << " every ::1 using " << plot.x_column + 1 << ":" << y + 1
+           << " with lines lw 2 title " << quoted(table.header.at(y));
+  }
+  script << "\n";
+  const std::filesystem::path scriptFile = dir / ("." + plot.file + ".gp-" + uniqueSuffix());
+  writeFileAtomically(scriptFile, script.str());
+  const std::string command = "gnuplot \"" + scriptFile.string() + "\" 2>/dev/null";
+  const bool ok = std::system(command.c_str()) == 0 && std::filesystem::exists(tmp);
+  std::filesystem::remove(scriptFile);
+  if (ok) std::filesystem::rename(tmp, png);
+  else std::filesystem::remove(tmp);
+  return ok;
+}
+
+}  // namespace
+
+void Output::addTable(const std::string& file, Table table) {
+  if (table.rows.cols() != static_cast<Eigen::Index>(table.header.size()))
+    throw std::logic_error("table " + file + ": header and column count differ");
+  tables_.emplace_back(file, std::move(table));
+}
+
+void Output::addText(const std::string& file, std::string content) { texts_.emplace_back(file, std::move(content)); }
+
+void Output::addPlot(Plot plot) { plots_.push_back(std::move(plot)); }
+
+std::string toCsv(const Table& table) {
+  std::string out;
+  for (std::size_t c = 0; c < table.header.size(); ++c) out += (c ? "," : "") + table.header[c];
+  out += "\n";
+  char buf[32];
+  for (Eigen::Index r = 0; r < table.rows.rows(); ++r) {
+    for (Eigen::Index c = 0; c < table.rows.cols(); ++c) {
+      std::snprintf(buf, sizeof buf, "%.17g", table.rows(r, c));
+      if (c) out += ",";
+      out += buf;
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+nlohmann::json toJson(const VecX& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v[i]);
+  return a;
+}
+
+nlohmann::json toJson(const MatX& m) {
+  nlohmann::json a = nlohmann::json::array();
+  for (Eigen::Index r = 0; r < m.rows(); ++r) a.push_back(toJson(VecX(m.row(r).transpose())));
+  return a;
+}
+
+void writeFileAtomically(const std::filesystem::path& path, const std::string& content) {
+  const std::filesystem::path tmp = path.parent_path() / ("." + path.filename().string() + ".tmp-" + uniqueSuffix());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << content;
+    out.flush();
+    if (!out) {
+      std::error_code ignored;
+      std::filesystem::remove(tmp, ignored);
+      throwBadInput("cannot write '" + path.string() + "' (is the output directory writable?)");
+    }
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+std::vector<std::string> Output::write(const std::filesystem::path& dir, bool plots) const {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throwBadInput("cannot create output directory '" + dir.string() + "': " + ec.message());
+  std::vector<std::string> written;
+  for (const auto& [file, table] : tables_) {
+    writeFileAtomically(dir / file, toCsv(table));
+    written.push_back(file);
+  }
+  for (const auto& [file, text] : texts_) {
+    writeFileAtomically(dir / file, text);
+    written.push_back(file);
+  }
+  if (plots && gnuplotAvailable()) {
+    for (const Plot& plot : plots_) {
+      for (const auto& [file, table] : tables_)
+        if (file == plot.table && drawPlot(dir, plot, table)) written.push_back(plot.file);
+    }
+  }
+  // result.json last: its presence means the run completed.
+  writeFileAtomically(dir / "result.json", result_.dump(2) + "\n");
+  written.push_back("result.json");
+  return written;
+}
+
+}  // namespace trajkit::io

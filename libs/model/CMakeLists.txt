@@ -1,0 +1,1 @@
+trajkit_add_module(model DEPS trajkit::core)

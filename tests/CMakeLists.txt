@@ -1,0 +1,18 @@
+include(GoogleTest)
+set(TRAJKIT_SKIP_TESTS "" CACHE STRING "Test directories not to build (semicolon list), for development")
+# Each module's tests live in tests/<module>/ with their own CMakeLists.txt; tests/<dir> for a
+# directory that is not a module name (cli, problems) need the io library.
+file(GLOB test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(dir IN LISTS test_dirs)
+  get_filename_component(name ${dir} NAME)
+  if(NOT IS_DIRECTORY ${dir} OR NOT EXISTS ${dir}/CMakeLists.txt OR name IN_LIST TRAJKIT_SKIP_TESTS)
+    continue()
+  endif()
+  if(name IN_LIST TRAJKIT_MODULES)
+    if(name IN_LIST TRAJKIT_ENABLED_MODULES)
+      add_subdirectory(${dir})
+    endif()
+  elseif(TARGET trajkit_io)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

@@ -6,6 +6,10 @@
 #include "commands.hpp"
 #include "trajkit/io/output.hpp"
 #include "trajkit/kinematics/forward.hpp"
+#include "trajkit/kinematics/inverse.hpp"
+#include "trajkit/kinematics/jacobian.hpp"
+#include "trajkit/io/yaml_value.hpp"
+#include "trajkit/core/error.hpp"
 
 namespace trajkit::cli {
 namespace {
@@ -48,6 +52,56 @@ void addKinematicsCommands(CLI::App& app) {
     const Frame T = forwardKinematics(robot, jointArgument(robot, *fk));
     if (fk->json) printJson(nlohmann::json{{"T", io::toJson(MatX(T.matrix()))}}.dump());
     else printMatrix("T", T.matrix());
+  });
+
+  auto jac = std::make_shared<KinematicsArgs>();
+  auto frame = std::make_shared<std::string>("base");
+  cmd = app.add_subcommand("jacobian", "Jacobian of the TCP, linear rows first: [v; w] = J qd");
+  addCommonOptions(cmd, *jac);
+  cmd->add_option("--frame", *frame, "base: velocities in the base frame; tool: in the tool frame")
+      ->check(CLI::IsMember({"base", "tool"}));
+  cmd->callback([jac, frame] {
+    const Robot robot = robotArgument(jac->robot);
+    const Mat6X J = jacobian(robot, jointArgument(robot, *jac), *frame == "tool" ? JacobianFrame::Tool : JacobianFrame::World);
+    if (jac->json) printJson(nlohmann::json{{"J", io::toJson(MatX(J))}}.dump());
+    else printMatrix("J (" + *frame + " frame)", J);
+  });
+
+  struct IkArgs {
+    std::string robot, T, seed;
+    bool json = false;
+  };
+  auto ik = std::make_shared<IkArgs>();
+  cmd = app.add_subcommand("ik", "Inverse geometry: every branch that reaches the tool frame T");
+  cmd->add_option("ROBOT", ik->robot, "catalogue name (see `trajkit robots`), a+b, or a robot file")->required();
+  cmd->add_option("--T", ik->T, "target tool frame in the base frame, rows of [R p]: r11,r12,r13,px,r21,r22,r23,py,r31,r32,r33,pz")
+      ->required();
+  cmd->add_option("--seed", ik->seed, "start q1,...,qn (rad/m) for the numeric solver (robots without a closed form)");
+  cmd->add_flag("--json", ik->json, "print one JSON object on stdout");
+  cmd->callback([ik] {
+    const Robot robot = robotArgument(ik->robot);
+    const VecX t = parseNumberList(ik->T, "--T", 12);
+    Mat3 R;
+    R << t[0], t[1], t[2], t[4], t[5], t[6], t[8], t[9], t[10];
+    if (const std::string problem = io::rotationProblem(R); !problem.empty()) throwBadInput("--T: " + problem);
+    InverseGeometryOptions options;
+    if (!ik->seed.empty()) options.seed = parseNumberList(ik->seed, "--seed", robot.dof());
+    const IkResult r = inverseGeometry(robot, Frame(io::nearestRotation(R), Vec3(t[3], t[7], t[11])), options);
+    if (r.status == IkStatus::Unreachable || r.status == IkStatus::NotConverged)
+      throwNumerical(std::string(toString(r.status)) + (r.message.empty() ? "" : ": " + r.message));
+    nlohmann::json solutions = nlohmann::json::array();
+    for (const IkSolution& s : r.solutions)
+      solutions.push_back({{"q", io::toJson(s.q)}, {"branch", s.branch}, {"residual", s.residual},
+                           {"singular", s.singular}, {"within_limits", s.within_limits}});
+    if (ik->json) {
+      printJson(nlohmann::json{{"solutions", solutions}, {"status", toString(r.status)}}.dump());
+      return;
+    }
+    std::cout << toString(r.status) << (r.message.empty() ? "" : ": " + r.message) << "\n";
+    for (const IkSolution& s : r.solutions)
+      std::cout << "  " << (s.branch.empty() ? "numeric" : s.branch) << "  q = ["
+                << s.q.transpose().format(Eigen::IOFormat(Eigen::FullPrecision, 0, ", ")) << "]  residual "
+                << s.residual << (s.singular ? "  (singular)" : "") << (s.within_limits ? "" : "  (outside limits)") << "\n";
   });
 }
 

@@ -1,5 +1,6 @@
 #include "trajkit/io/problem.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 #include "kinds/kinds.hpp"
@@ -39,6 +40,21 @@ const std::vector<ProblemKind>& problemKinds() {
 
 namespace {
 
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
 struct Parsed {
   const ProblemKind* kind = nullptr;
   ProblemContext context;
@@ -53,9 +69,11 @@ Parsed parse(const std::filesystem::path& file, bool quiet) {
   for (const ProblemKind& k : problemKinds())
     if (k.name == kindName) p.kind = &k;
   if (!p.kind) {
-    std::string names;
-    for (const ProblemKind& k : problemKinds()) names += (names.empty() ? "" : ", ") + k.name;
-    kindValue.fail("unknown problem kind '" + kindName + "' (expected one of: " + names + ")");
+    const ProblemKind* nearest = &problemKinds().front();
+    for (const ProblemKind& k : problemKinds())
+      if (editDistance(k.name, kindName) < editDistance(nearest->name, kindName)) nearest = &k;
+    kindValue.fail("unknown problem kind '" + kindName + "' (did you mean '" + nearest->name +
+                   "'? `trajkit kinds` lists them all)");
   }
   // Validate the top-level keys against the kind's own list plus the common ones.
   std::vector<std::string> allowed = {"kind", "name", "description"};

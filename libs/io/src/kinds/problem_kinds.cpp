@@ -5,6 +5,7 @@ namespace trajkit::io {
 std::vector<ProblemKind> allProblemKinds() {
   return {
       kinematicsFkKind(),
+      kinematicsIkKind(),
   };
 }
 

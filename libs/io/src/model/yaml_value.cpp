@@ -33,6 +33,18 @@ std::string describe(const YAML::Node& n) {
 
 }  // namespace
 
+std::string rotationProblem(const Mat3& r) {
+  const double orth = (r.transpose() * r - Mat3::Identity()).norm();
+  if (orth <= 1e-6 && r.determinant() > 0) return "";
+  return "rotation is not orthonormal with determinant +1 (|RᵀR − I| = " + std::to_string(orth) +
+         ", det = " + std::to_string(r.determinant()) + ")";
+}
+
+Mat3 nearestRotation(const Mat3& r) {
+  Eigen::JacobiSVD<Mat3> svd(r, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  return svd.matrixU() * svd.matrixV().transpose();
+}
+
 Value::Value(YAML::Node node, std::shared_ptr<const std::string> file, std::string key, YAML::Mark mark)
     : node_(std::move(node)), file_(std::move(file)), key_(std::move(key)), mark_(mark) {}
 
@@ -244,13 +256,8 @@ Mat3 Value::rotation() const {
     return rotAxis<double>(t.normalized(), at("angle", "a rotation angle").angle());
   }
   const Mat3 r = matrix(3, 3);
-  const double orth = (r.transpose() * r - Mat3::Identity()).norm();
-  if (orth > 1e-6 || r.determinant() < 0)
-    fail("rotation is not orthonormal with determinant +1 (|RᵀR − I| = " + std::to_string(orth) +
-         ", det = " + std::to_string(r.determinant()) + ")");
-  // Re-orthonormalise what was accepted so that 9-digit inputs become exact rotations.
-  Eigen::JacobiSVD<Mat3> svd(r, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  return svd.matrixU() * svd.matrixV().transpose();
+  if (const std::string problem = rotationProblem(r); !problem.empty()) fail(problem);
+  return nearestRotation(r);
 }
 
 Frame Value::frame() const {
@@ -266,11 +273,8 @@ Frame Value::frame() const {
   const MatX m = matrix(4, 4);
   if ((m.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).norm() > 1e-12) fail("expected the last row of a homogeneous matrix to be [0, 0, 0, 1]");
   const Mat3 r = m.topLeftCorner<3, 3>();
-  const double orth = (r.transpose() * r - Mat3::Identity()).norm();
-  if (orth > 1e-6 || r.determinant() < 0)
-    fail("rotation part is not orthonormal with determinant +1 (|RᵀR − I| = " + std::to_string(orth) + ")");
-  Eigen::JacobiSVD<Mat3> svd(r, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  return Frame(svd.matrixU() * svd.matrixV().transpose(), m.topRightCorner<3, 1>());
+  if (const std::string problem = rotationProblem(r); !problem.empty()) fail(problem);
+  return Frame(nearestRotation(r), m.topRightCorner<3, 1>());
 }
 
 }  // namespace trajkit::io

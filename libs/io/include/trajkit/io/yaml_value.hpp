@@ -16,6 +16,12 @@
 
 namespace trajkit::io {
 
+/// Why `r` is not accepted as a rotation ("rotation is not orthonormal ..."), or "" when it is
+/// orthonormal with det +1 within 1e-6.
+std::string rotationProblem(const Mat3& r);
+/// The rotation nearest to an accepted `r` (SVD), so 9-digit inputs become exact rotations.
+Mat3 nearestRotation(const Mat3& r);
+
 class Value {
  public:
   /// Parses YAML text; `file` is the name used in messages. Syntax errors become BadInput.

@@ -1,0 +1,72 @@
+// The trajkit command line end to end: quick commands, --help, --version, exit codes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "run_command.hpp"
+
+namespace trajkit::test {
+namespace {
+
+nlohmann::json jsonOf(const CommandResult& r) {
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return nlohmann::json::parse(r.out);
+}
+
+TEST(Cli, VersionAndHelp) {
+  const CommandResult v = runTrajkit("--version");
+  EXPECT_EQ(v.exit_code, 0);
+  EXPECT_EQ(v.out.rfind("trajkit ", 0), 0u) << v.out;
+  for (const char* sub : {"solve", "check", "kinds", "robots", "fk", "jacobian", "ik"}) {
+    const CommandResult h = runTrajkit(std::string(sub) + " --help");
+    EXPECT_EQ(h.exit_code, 0) << sub;
+    EXPECT_NE(h.out.find("Usage"), std::string::npos) << sub << ": " << h.out;
+  }
+}
+
+TEST(Cli, NoSubcommandOrBadOptionIsBadInput) {
+  EXPECT_EQ(runTrajkit("").exit_code, 2);
+  EXPECT_EQ(runTrajkit("fk puma560 --q 1,2,3,4,5,6 --bogus").exit_code, 2);
+}
+
+TEST(Cli, RobotsListsTheCatalogue) {
+  const nlohmann::json j = jsonOf(runTrajkit("robots --json"));
+  bool puma = false;
+  for (const auto& r : j["robots"]) puma = puma || (r["name"] == "puma560" && r["dof"] == 6);
+  EXPECT_TRUE(puma);
+}
+
+TEST(Cli, FkOfPuma560AtZero) {
+  // q = 0: the frames line up (R = I) and p = (a2 + a3, −d3, d4).
+  const nlohmann::json j = jsonOf(runTrajkit("fk puma560 --q 0,0,0,0,0,0 --json"));
+  const double expected[4][4] = {{1, 0, 0, 0.4521}, {0, 1, 0, -0.15005}, {0, 0, 1, 0.4318}, {0, 0, 0, 1}};
+  ASSERT_EQ(j["T"].size(), 4u);
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) EXPECT_NEAR(j["T"][r][c].get<double>(), expected[r][c], 1e-12) << r << "," << c;
+}
+
+TEST(Cli, FkDegreesEqualRadians) {
+  const nlohmann::json a = jsonOf(runTrajkit("fk puma560 --q 30,-45,60,20,50,-30 --deg --json"));
+  const double d = M_PI / 180;
+  char q[256];
+  std::snprintf(q, sizeof q, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g", 30 * d, -45 * d, 60 * d, 20 * d, 50 * d, -30 * d);
+  const nlohmann::json b = jsonOf(runTrajkit(std::string("fk puma560 --q ") + q + " --json"));
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) EXPECT_NEAR(a["T"][r][c].get<double>(), b["T"][r][c].get<double>(), 1e-15);
+}
+
+TEST(Cli, QuickCommandBadInputs) {
+  CommandResult r = runTrajkit("fk puma560 --q 1,2,3");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "trajkit: error: --q: expected 6 comma-separated numbers, got 3\n");
+  r = runTrajkit("fk puma560 --q 1,x,3,4,5,6");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "trajkit: error: --q: expected comma-separated finite numbers, got 'x' in '1,x,3,4,5,6'\n");
+  r = runTrajkit("fk nosuchrobot --q 1");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err.rfind("trajkit: error: unknown robot 'nosuchrobot'", 0), 0u) << r.err;
+}
+
+}  // namespace
+}  // namespace trajkit::test

@@ -1,0 +1,1 @@
+trajkit_add_module(kinematics DEPS trajkit::model)

@@ -1,0 +1,1 @@
+trajkit_add_module(dynamics DEPS trajkit::kinematics Ceres::ceres)

@@ -1,0 +1,16 @@
+trajkit_add_test(test_dynamics
+  SOURCES test_reference.cpp test_consistency.cpp test_regressor.cpp test_jet.cpp test_bad_input.cpp
+  LIBS trajkit::dynamics
+  LABELS dynamics)
+# Separate binary: it interposes malloc to prove the workspace overloads do not allocate.
+trajkit_add_test(test_dynamics_no_allocation
+  SOURCES test_no_allocation.cpp
+  LIBS trajkit::dynamics
+  LABELS dynamics)
+# Catalogue models through the dynamics (needs the io_model library of the lead's io module).
+if(TARGET trajkit_io_model)
+  trajkit_add_test(test_dynamics_catalogue
+    SOURCES test_catalogue.cpp
+    LIBS trajkit::dynamics trajkit::io_model
+    LABELS dynamics)
+endif()

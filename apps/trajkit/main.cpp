@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   trajkit::cli::addProblemCommands(app);
   trajkit::cli::addRobotsCommand(app);
   trajkit::cli::addKinematicsCommands(app);
+  trajkit::cli::addDynamicsCommands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -71,22 +71,6 @@ void Output::addText(const std::string& file, std::string content) { texts_.empl
 
 void Output::addPlot(Plot plot) { plots_.push_back(std::move(plot)); }
 
-std::string toCsv(const Table& table) {
-  std::string out;
-  for (std::size_t c = 0; c < table.header.size(); ++c) out += (c ? "," : "") + table.header[c];
-  out += "\n";
-  char buf[32];
-  for (Eigen::Index r = 0; r < table.rows.rows(); ++r) {
-    for (Eigen::Index c = 0; c < table.rows.cols(); ++c) {
-      std::snprintf(buf, sizeof buf, "%.17g", table.rows(r, c));
-      if (c) out += ",";
-      out += buf;
-    }
-    out += "\n";
-  }
-  return out;
-}
-
 nlohmann::json toJson(const VecX& v) {
   nlohmann::json a = nlohmann::json::array();
   for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v[i]);

@@ -9,14 +9,9 @@
 #include <vector>
 
 #include "trajkit/core/types.hpp"
+#include "trajkit/io/table.hpp"
 
 namespace trajkit::io {
-
-/// A CSV table: a header row (names with units, e.g. "q1_rad") and rows of numbers.
-struct Table {
-  std::vector<std::string> header;
-  MatX rows;
-};
 
 /// A line plot drawn by gnuplot from one of the output tables (PNG), when gnuplot is present.
 struct Plot {
@@ -50,8 +45,6 @@ class Output {
   std::vector<Plot> plots_;
 };
 
-/// Full-precision CSV text of a table (17 significant digits: round-trips doubles).
-std::string toCsv(const Table& table);
 /// A JSON array of arrays from a matrix / a JSON array from a vector.
 nlohmann::json toJson(const MatX& m);
 nlohmann::json toJson(const VecX& v);

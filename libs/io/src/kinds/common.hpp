@@ -1,0 +1,35 @@
+#pragma once
+// Pieces several problem kinds share: joint trajectories in and out, dynamics switches.
+#include <string>
+#include <vector>
+
+#include "trajkit/dynamics/options.hpp"
+#include "trajkit/io/problem.hpp"
+
+namespace trajkit::io {
+
+/// Joint-space samples: row k of q, qd, qdd at time t[k].
+struct JointSamples {
+  VecX t;
+  MatX q, qd, qdd;
+};
+
+/// "q1".."qn" (or another prefix).
+std::vector<std::string> jointColumns(const std::string& prefix, int n);
+
+/// A trajectory given as {csv: FILE} (columns t, q1..qn, qd1..qdn, qdd1..qddn, the format of
+/// trajectory.csv; other columns are ignored) or {samples: [{t, q, qd, qdd}, ...]}. Times must
+/// increase strictly.
+JointSamples readJointTrajectory(const Value& v, const ProblemContext& context, int dof);
+
+/// The table t, q1..qn, qd1..qdn, qdd1..qddn [, extra blocks with their prefixes].
+Table jointTrajectoryTable(const JointSamples& s, const std::vector<std::pair<std::string, MatX>>& extra = {});
+
+/// {gravity: bool, armature: bool, friction: bool}, each default true.
+DynamicsOptions readDynamicsTerms(const std::optional<Value>& v);
+nlohmann::json toJson(const DynamicsOptions& o);
+
+/// Per-column max |x| and root-mean-square of a samples × joints matrix.
+nlohmann::json columnStatistics(const MatX& m);
+
+}  // namespace trajkit::io

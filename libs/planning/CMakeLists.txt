@@ -1,0 +1,1 @@
+trajkit_add_module(planning DEPS trajkit::kinematics)

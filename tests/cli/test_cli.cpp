@@ -18,7 +18,8 @@ TEST(Cli, VersionAndHelp) {
   const CommandResult v = runTrajkit("--version");
   EXPECT_EQ(v.exit_code, 0);
   EXPECT_EQ(v.out.rfind("trajkit ", 0), 0u) << v.out;
-  for (const char* sub : {"solve", "check", "kinds", "robots", "fk", "jacobian", "ik"}) {
+  for (const char* sub : {"solve", "check", "kinds", "robots", "fk", "jacobian", "ik", "inverse-dynamics", "inertia",
+                          "forward-dynamics"}) {
     const CommandResult h = runTrajkit(std::string(sub) + " --help");
     EXPECT_EQ(h.exit_code, 0) << sub;
     EXPECT_NE(h.out.find("Usage"), std::string::npos) << sub << ": " << h.out;
@@ -54,6 +55,40 @@ TEST(Cli, FkDegreesEqualRadians) {
   const nlohmann::json b = jsonOf(runTrajkit(std::string("fk puma560 --q ") + q + " --json"));
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) EXPECT_NEAR(a["T"][r][c].get<double>(), b["T"][r][c].get<double>(), 1e-15);
+}
+
+TEST(Cli, DynamicsCommandsReproduceExample32) {
+  // spec/20 §7.4: planar 2-DOF arm at q = (0.3, 0.6), qd = (1, -0.5), qdd = (0.2, 0.4).
+  const nlohmann::json tau = jsonOf(runTrajkit("inverse-dynamics planar2r --q 0.3,0.6 --qd 1,-0.5 --qdd 0.2,0.4 --json"));
+  EXPECT_NEAR(tau["tau"][0].get<double>(), 28.3826738772, 1e-9);
+  EXPECT_NEAR(tau["tau"][1].get<double>(), 4.30062203107, 1e-9);
+  const nlohmann::json M = jsonOf(runTrajkit("inertia planar2r --q 0.3,0.6 --json"));
+  EXPECT_NEAR(M["M"][0][0].get<double>(), 3.53040273789, 1e-10);
+  EXPECT_NEAR(M["M"][0][1].get<double>(), 0.835201368946, 1e-10);
+  EXPECT_NEAR(M["M"][1][0].get<double>(), 0.835201368946, 1e-10);
+  EXPECT_NEAR(M["M"][1][1].get<double>(), 0.34, 1e-12);
+  // Forward dynamics inverts inverse dynamics.
+  const nlohmann::json qdd = jsonOf(runTrajkit("forward-dynamics planar2r --q 0.3,0.6 --qd 1,-0.5 --tau 28.3826738772,4.30062203107 --json"));
+  EXPECT_NEAR(qdd["qdd"][0].get<double>(), 0.2, 1e-9);
+  EXPECT_NEAR(qdd["qdd"][1].get<double>(), 0.4, 1e-9);
+}
+
+TEST(Cli, DynamicsTermSwitches) {
+  // At rest gravity is all there is; without it the torque is zero.
+  const nlohmann::json off = jsonOf(runTrajkit("inverse-dynamics puma560 --q 0,-0.5,1,0,0.3,0 --no-gravity --json"));
+  for (const auto& t : off["tau"]) EXPECT_EQ(t.get<double>(), 0.0);
+  const nlohmann::json on = jsonOf(runTrajkit("inverse-dynamics puma560 --q 0,-0.5,1,0,0.3,0 --json"));
+  EXPECT_GT(std::abs(on["tau"][1].get<double>()), 10.0);
+  // Armature adds G²Jm = 107.815² · 200e-6 = 2.3248 kg m² on the diagonal of joint 2.
+  const nlohmann::json with = jsonOf(runTrajkit("inertia puma560 --q 0,-0.5,1,0,0.3,0 --json"));
+  const nlohmann::json without = jsonOf(runTrajkit("inertia puma560 --q 0,-0.5,1,0,0.3,0 --no-armature --json"));
+  EXPECT_NEAR(with["M"][1][1].get<double>() - without["M"][1][1].get<double>(), 107.815 * 107.815 * 200e-6, 1e-9);
+}
+
+TEST(Cli, SingularInertiaIsANumericalFailure) {
+  const CommandResult r = runTrajkit("forward-dynamics puma_book --q 0,0,0,0,0,0 --tau 0,0,0,0,0,0");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err.rfind("trajkit: numerical failure: forward dynamics: the inertia matrix H(q) of robot 'puma_book' is not positive definite", 0), 0u) << r.err;
 }
 
 TEST(Cli, QuickCommandBadInputs) {

@@ -8,6 +8,10 @@ namespace trajkit::io {
 
 ProblemKind kinematicsFkKind();
 ProblemKind kinematicsIkKind();
+ProblemKind dynamicsInverseKind();
+ProblemKind dynamicsSimulateKind();
+ProblemKind planJointKind();
+ProblemKind planCartesianKind();
 
 /// The registry, in listing order (problem_kinds.cpp).
 std::vector<ProblemKind> allProblemKinds();

@@ -6,6 +6,10 @@ std::vector<ProblemKind> allProblemKinds() {
   return {
       kinematicsFkKind(),
       kinematicsIkKind(),
+      dynamicsInverseKind(),
+      dynamicsSimulateKind(),
+      planJointKind(),
+      planCartesianKind(),
   };
 }
 

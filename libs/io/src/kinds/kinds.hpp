@@ -12,6 +12,12 @@ ProblemKind dynamicsInverseKind();
 ProblemKind dynamicsSimulateKind();
 ProblemKind planJointKind();
 ProblemKind planCartesianKind();
+ProblemKind designLqrKind();
+ProblemKind designPlaceKind();
+ProblemKind designKalmanKind();
+ProblemKind designC2dKind();
+ProblemKind designObserverKind();
+ProblemKind designDecoupleKind();
 
 /// The registry, in listing order (problem_kinds.cpp).
 std::vector<ProblemKind> allProblemKinds();

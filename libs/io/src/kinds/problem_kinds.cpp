@@ -10,6 +10,12 @@ std::vector<ProblemKind> allProblemKinds() {
       dynamicsSimulateKind(),
       planJointKind(),
       planCartesianKind(),
+      designC2dKind(),
+      designPlaceKind(),
+      designLqrKind(),
+      designKalmanKind(),
+      designObserverKind(),
+      designDecoupleKind(),
   };
 }
 

@@ -1,4 +1,5 @@
 // solve, check, kinds: the problem-file commands.
+#include <iomanip>
 #include <iostream>
 
 #include "commands.hpp"
@@ -41,7 +42,8 @@ void addProblemCommands(CLI::App& app) {
 
   CLI::App* kinds = app.add_subcommand("kinds", "List the problem kinds");
   kinds->callback([] {
-    for (const io::ProblemKind& k : io::problemKinds()) std::cout << k.name << "  " << k.summary << "\n";
+    for (const io::ProblemKind& k : io::problemKinds())
+      std::cout << std::left << std::setw(20) << k.name << k.summary << "\n";
   });
 }
 

@@ -19,8 +19,7 @@ Robot ProblemContext::robot(const Value& root) const {
   if (v.isMap()) return parseRobot(v);
   const std::string name = v.string();
   // A catalogue name wins; anything else is a file relative to the problem file.
-  for (const CatalogueEntry& e : catalogue())
-    if (e.name == name) return loadRobot(name);
+  if (isCatalogueName(name)) return loadRobot(name);
   const std::filesystem::path file = resolve(name);
   try {
     if (name.find('+') != std::string::npos && !std::filesystem::exists(file)) return loadRobot(name);

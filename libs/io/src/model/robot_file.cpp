@@ -172,6 +172,12 @@ Robot loadRobot(const std::string& nameOrPath) {
   throwBadInput("unknown robot '" + nameOrPath + "': not a catalogue name (" + names + ") nor a readable robot file");
 }
 
+bool isCatalogueName(const std::string& name) {
+  for (const io::CatalogueFile& f : io::catalogueFiles())
+    if (f.name == name) return true;
+  return false;
+}
+
 std::vector<CatalogueEntry> catalogue() {
   std::vector<CatalogueEntry> out;
   for (const io::CatalogueFile& f : io::catalogueFiles()) {

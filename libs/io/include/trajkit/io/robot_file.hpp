@@ -25,6 +25,9 @@ Robot parseRobot(const std::string& yamlText, const std::string& file);
 /// Parses a robot from an already-read YAML value (a robot file, or a problem file's `robot:` map).
 Robot parseRobot(const io::Value& value);
 
+/// Every catalogue robot, parsed (for listings; parses all robot files).
 std::vector<CatalogueEntry> catalogue();
+/// Whether `name` is a catalogue robot, without parsing any robot file.
+bool isCatalogueName(const std::string& name);
 
 }  // namespace trajkit

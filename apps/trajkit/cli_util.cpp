@@ -4,6 +4,7 @@
 
 #include "commands.hpp"
 #include "trajkit/core/error.hpp"
+#include "trajkit/core/parse_number.hpp"
 #include "trajkit/io/robot_file.hpp"
 
 namespace trajkit::cli {
@@ -13,16 +14,11 @@ VecX parseNumberList(const std::string& text, const std::string& option, int n, 
   std::stringstream in(text);
   std::string item;
   while (std::getline(in, item, ',')) {
-    std::size_t used = 0;
-    double v = 0;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    while (used < item.size() && item[used] == ' ') ++used;
-    if (item.empty() || used != item.size() || !std::isfinite(v))
+    const std::size_t end = item.find_last_not_of(' ');  // "1, 2 ,3" is fine
+    const ParsedNumber parsed = parseNumber(end == std::string::npos ? item : item.substr(0, end + 1));
+    if (parsed.status != NumberStatus::Ok)
       throwBadInput(option + ": expected comma-separated finite numbers, got '" + item + "' in '" + text + "'");
+    const double v = parsed.value;
     values.push_back(degrees ? v * M_PI / 180.0 : v);
   }
   if (n >= 0 && static_cast<int>(values.size()) != n)

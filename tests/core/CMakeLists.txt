@@ -7,5 +7,6 @@ trajkit_add_test(core_tests
     test_frame_graph.cpp
     test_linalg.cpp
     test_jet.cpp
+    test_parse_number.cpp
   LIBS trajkit::core
   LABELS core)

@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "trajkit/core/parse_number.hpp"
+
 namespace trajkit::io {
 namespace {
 
@@ -69,14 +71,9 @@ Table readCsv(const std::filesystem::path& path, const SourceLocation& reference
                        std::to_string(cells.size()));
     std::vector<double> row;
     for (const std::string& c : cells) {
-      std::size_t used = 0;
-      double v = 0;
-      try {
-        v = std::stod(c, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (c.empty() || used != c.size() || !std::isfinite(v)) fail(lineNo, "expected a finite number, got '" + c + "'");
+      const ParsedNumber parsed = parseNumber(c);
+      if (parsed.status != NumberStatus::Ok) fail(lineNo, "expected a finite number, got '" + c + "'");
+      const double v = parsed.value;
       row.push_back(v);
     }
     rows.push_back(std::move(row));

@@ -7,6 +7,7 @@
 #include <Eigen/LU>
 #include <Eigen/SVD>
 
+#include "trajkit/core/parse_number.hpp"
 #include "trajkit/core/rotation.hpp"
 
 namespace trajkit::io {
@@ -136,18 +137,12 @@ std::vector<Value> Value::list(std::size_t min_size) const {
 
 double Value::number() const {
   if (!node_.IsScalar()) fail("expected a number, got " + describe(node_));
+  // Not yaml-cpp's as<double>: it accepts ".inf"/".nan", and trajkit inputs must be finite.
   const std::string& s = node_.Scalar();
-  // yaml-cpp's as<double> accepts ".inf"/".nan"; trajkit inputs must be finite.
-  double v = 0;
-  std::size_t used = 0;
-  try {
-    v = std::stod(s, &used);
-  } catch (const std::exception&) {
-    fail("expected a number, got '" + s + "'");
-  }
-  if (used != s.size()) fail("expected a number, got '" + s + "'");
-  if (!std::isfinite(v)) fail("expected a finite number, got '" + s + "'");
-  return v;
+  const ParsedNumber parsed = parseNumber(s);
+  if (parsed.status == NumberStatus::NotANumber) fail("expected a number, got '" + s + "'");
+  if (parsed.status == NumberStatus::NotFinite) fail("expected a finite number, got '" + s + "'");
+  return parsed.value;
 }
 
 double Value::positive() const {

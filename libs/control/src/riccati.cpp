@@ -355,6 +355,24 @@ RiccatiSolution finish(const Mat& A, const Mat& B, const Mat& Q, const Mat& R, c
   return out;
 }
 
+/// The preamble shared by care() and dare(): validation and the N = 0 reduction, the mode
+/// diagnosis that names why no stabilising solution exists, and the summary with the method
+/// that will run (`automatic` replaces RiccatiMethod::Automatic).
+struct Prepared {
+  Reduced d;
+  RiccatiSummary s;
+};
+
+Prepared prepare(const Mat& A, const Mat& B, const Mat& Q, const Mat& R, const Mat& N,
+                 bool discrete, const RiccatiOptions& options, RiccatiMethod automatic) {
+  Prepared pre{reduce(A, B, Q, R, N, discrete ? "DARE" : "CARE"), RiccatiSummary{}};
+  const ModeDiagnosis modes = diagnose(pre.d, B, discrete, options);
+  requireSolvable(modes, discrete);
+  pre.s.unobservableUnstableModes = modes.unobservableUnstable;
+  pre.s.method = options.method == RiccatiMethod::Automatic ? automatic : options.method;
+  return pre;
+}
+
 }  // namespace
 
 const char* toString(RiccatiMethod m) {
@@ -389,12 +407,9 @@ ModeDiagnosis diagnoseRiccatiModes(const Mat& A, const Mat& B, const Mat& Q, con
 
 RiccatiSolution care(const Mat& A, const Mat& B, const Mat& Q, const Mat& R, const Mat& N,
                      const RiccatiOptions& options) {
-  const Reduced d = reduce(A, B, Q, R, N, "CARE");
-  const ModeDiagnosis modes = diagnose(d, B, false, options);
-  requireSolvable(modes, false);
-  RiccatiSummary s;
-  s.unobservableUnstableModes = modes.unobservableUnstable;
-  s.method = options.method == RiccatiMethod::Automatic ? RiccatiMethod::Schur : options.method;
+  Prepared pre = prepare(A, B, Q, R, N, false, options, RiccatiMethod::Schur);
+  const Reduced& d = pre.d;
+  RiccatiSummary& s = pre.s;
   Mat P;
   switch (s.method) {
     case RiccatiMethod::Schur: P = careSchur(d, s, options.boundaryTol); break;
@@ -407,12 +422,9 @@ RiccatiSolution care(const Mat& A, const Mat& B, const Mat& Q, const Mat& R, con
 
 RiccatiSolution dare(const Mat& A, const Mat& B, const Mat& Q, const Mat& R, const Mat& N,
                      const RiccatiOptions& options) {
-  const Reduced d = reduce(A, B, Q, R, N, "DARE");
-  const ModeDiagnosis modes = diagnose(d, B, true, options);
-  requireSolvable(modes, true);
-  RiccatiSummary s;
-  s.unobservableUnstableModes = modes.unobservableUnstable;
-  s.method = options.method == RiccatiMethod::Automatic ? RiccatiMethod::Doubling : options.method;
+  Prepared pre = prepare(A, B, Q, R, N, true, options, RiccatiMethod::Doubling);
+  const Reduced& d = pre.d;
+  RiccatiSummary& s = pre.s;
   Mat P;
   switch (s.method) {
     case RiccatiMethod::Doubling: P = dareDoubling(d, s, options); break;

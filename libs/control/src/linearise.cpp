@@ -1,9 +1,6 @@
 // Linearised robot dynamics: exact Jacobians of q̈(q, q̇, τ) by ceres::Jet through the templated
-// forwardDynamics of libs/dynamics (jet.hpp provides the Jet12 instantiation).
-// TEMPORARY guard (design2): libs/control/CMakeLists.txt must link trajkit::dynamics
-// (`trajkit_add_module(control DEPS trajkit::dynamics)`). Until it does, this file compiles to
-// nothing so that the rest of the control module still builds; callers of linearise() then
-// fail to link. Remove the guard with that CMake change.
+// forwardDynamics of libs/dynamics (jet.hpp provides the Jet12 instantiation), and the DC-motor
+// circuit of spec/20 §8.4 when the input is the motor voltage.
 #include "trajkit/control/linearise.hpp"
 
 #include <algorithm>
@@ -30,16 +27,22 @@ void requireVector(const VecX& v, int n, const std::string& name) {
   if (!v.allFinite()) throwBadInput("linearise: " + name + " contains NaN or infinite entries");
 }
 
-}  // namespace
+void requireMotors(const Robot& robot, const char* who) {
+  for (int i = 0; i < robot.dof(); ++i)
+    if (!robot.actuators[size_t(i)].voltageDriven())
+      throwBadInput(std::string(who) + ": a voltage input needs a motor circuit (actuator.motor with Kt and R) on every joint; joint " +
+                    std::to_string(i + 1) + " has none");
+}
 
-RobotLinearisation linearise(const Robot& robot, const VecX& q0, const VecX& qd0,
-                             const VecX& tau0, const DynamicsOptions& options) {
+/// Torque-input model at (q₀, q̇₀, τ₀): A (2n×2n), B (2n×n), q̈₀.
+struct TorqueModel {
+  Mat A, B;
+  Vec qdd0;
+};
+
+TorqueModel torqueModel(const Robot& robot, const VecX& q0, const VecX& qd0, const VecX& tau0,
+                        const DynamicsOptions& options) {
   const int n = robot.dof();
-  if (n == 0) throwBadInput("linearise: the robot has no joints");
-  requireVector(q0, n, "q0");
-  requireVector(qd0, n, "qd0");
-  requireVector(tau0, n, "tau0");
-
   // ∂q̈/∂(q, q̇): 2n directions, 12 per Jet pass (one pass up to 6 DOF).
   using J = Jet12;
   constexpr int kDirs = 12;
@@ -70,19 +73,96 @@ RobotLinearisation linearise(const Robot& robot, const VecX& q0, const VecX& qd0
     throwNumerical("linearise: the inertia matrix H(q0) is not positive definite");
   const Mat Hinv = llt.solve(Mat::Identity(n, n));
 
-  Mat A = Mat::Zero(2 * n, 2 * n), B = Mat::Zero(2 * n, n), C = Mat::Zero(n, 2 * n);
-  A.topRightCorner(n, n).setIdentity();
-  A.bottomRows(n) = dqdd;
-  B.bottomRows(n) = 0.5 * (Hinv + Hinv.transpose());
+  TorqueModel m;
+  m.A = Mat::Zero(2 * n, 2 * n);
+  m.B = Mat::Zero(2 * n, n);
+  m.A.topRightCorner(n, n).setIdentity();
+  m.A.bottomRows(n) = dqdd;
+  m.B.bottomRows(n) = 0.5 * (Hinv + Hinv.transpose());
+  m.qdd0 = qdd0;
+  return m;
+}
+
+}  // namespace
+
+VecX motorVoltage(const Robot& robot, const VecX& qd, const VecX& tau) {
+  const int n = robot.dof();
+  requireMotors(robot, "motorVoltage");
+  requireVector(qd, n, "qd");
+  requireVector(tau, n, "tau");
+  VecX u(n);
+  for (int i = 0; i < n; ++i) {
+    const Actuator& a = robot.actuators[size_t(i)];
+    u[i] = a.R * tau[i] / (a.G * a.Kt) + a.Ke * a.G * qd[i];  // (5.16)–(5.18) with di/dt = 0
+  }
+  return u;
+}
+
+RobotLinearisation linearise(const Robot& robot, const VecX& q0, const VecX& qd0,
+                             const VecX& u0, const DynamicsOptions& options,
+                             LinearisationInput input) {
+  const int n = robot.dof();
+  if (n == 0) throwBadInput("linearise: the robot has no joints");
+  requireVector(q0, n, "q0");
+  requireVector(qd0, n, "qd0");
+  requireVector(u0, n, input == LinearisationInput::Voltage ? "u0 (voltages)" : "tau0");
+  const bool voltage = input == LinearisationInput::Voltage;
+  if (voltage) requireMotors(robot, "linearise");
+
+  // The drive torque as an affine function of the state and the input: δτ = Tx δx + Tu δu.
+  RobotLinearisation out;
+  out.input = input;
+  VecX tau0 = u0;
+  std::vector<double> current0;
+  if (voltage)
+    for (int i = 0; i < n; ++i) {
+      const Actuator& a = robot.actuators[size_t(i)];
+      const double i0 = (u0[i] - a.Ke * a.G * qd0[i]) / a.R;  // the circuit at rest (L di/dt = 0)
+      tau0[i] = a.G * a.Kt * i0;
+      if (a.L > 0) {
+        out.currentJoints.push_back(i);
+        current0.push_back(i0);
+      }
+    }
+  const int nc = static_cast<int>(out.currentJoints.size());
+  const int N = 2 * n + nc;
+  Mat Tx = Mat::Zero(n, N), Tu = Mat::Zero(n, n);
+  Mat A = Mat::Zero(N, N), B = Mat::Zero(N, n);
+  if (voltage) {
+    for (int i = 0, c = 0; i < n; ++i) {
+      const Actuator& a = robot.actuators[size_t(i)];
+      if (a.L > 0) {  // τ = G Kt i;  L di/dt = u − R i − Ke G q̇   (5.16), (5.17)
+        const int row = 2 * n + c++;
+        Tx(i, row) = a.G * a.Kt;
+        A(row, n + i) = -a.Ke * a.G / a.L;
+        A(row, row) = -a.R / a.L;
+        B(row, i) = 1.0 / a.L;
+      } else {  // τ = (G Kt / R)(u − Ke G q̇)   (5.16) with L_r ≈ 0, cf. (5.34)
+        Tx(i, n + i) = -a.G * a.G * a.Kt * a.Ke / a.R;
+        Tu(i, i) = a.G * a.Kt / a.R;
+      }
+    }
+  }
+  const TorqueModel tm = torqueModel(robot, q0, qd0, tau0, options);
+  A.topLeftCorner(2 * n, 2 * n) = tm.A;
+  if (voltage) {
+    A.topRows(2 * n) += tm.B * Tx;
+    B.topRows(2 * n) = tm.B * Tu;
+  } else {
+    B = tm.B;
+  }
+  Mat C = Mat::Zero(n, N);
   C.leftCols(n).setIdentity();
 
-  RobotLinearisation out;
   out.sys = makeStateSpace(A, B, C);
-  out.x0.resize(2 * n);
-  out.x0 << q0, qd0;
-  out.u0 = tau0;
-  out.f0.resize(2 * n);
-  out.f0 << qd0, qdd0;
+  out.x0.resize(N);
+  out.x0.head(n) = q0;
+  out.x0.segment(n, n) = qd0;
+  for (int c = 0; c < nc; ++c) out.x0[2 * n + c] = current0[size_t(c)];
+  out.u0 = u0;
+  out.f0 = Vec::Zero(N);
+  out.f0.head(n) = qd0;
+  out.f0.segment(n, n) = tm.qdd0;
   if (options.friction)
     for (int i = 0; i < n; ++i) {
       const Actuator& a = robot.actuators[size_t(i)];
@@ -92,20 +172,22 @@ RobotLinearisation linearise(const Robot& robot, const VecX& q0, const VecX& qd0
 }
 
 RobotLinearisation lineariseAtRest(const Robot& robot, const VecX& q0,
-                                   const DynamicsOptions& options) {
+                                   const DynamicsOptions& options, LinearisationInput input) {
   const int n = robot.dof();
   requireVector(q0, n, "q0");
   const VecX zero = VecX::Zero(n);
   // τ₀ = rnea(q₀, 0, 0): gravity only (friction is zero at rest, Coulomb's jump excluded).
   const VecX tau0 = rnea(robot, q0, zero, zero, options);
-  return linearise(robot, q0, zero, tau0, options);
+  const VecX u0 = input == LinearisationInput::Voltage ? motorVoltage(robot, zero, tau0) : tau0;
+  return linearise(robot, q0, zero, u0, options, input);
 }
 
 std::vector<RobotLinearisation> lineariseAlongTrajectory(const Robot& robot,
                                                          const std::vector<VecX>& q,
                                                          const std::vector<VecX>& qd,
                                                          const std::vector<VecX>& tau,
-                                                         const DynamicsOptions& options) {
+                                                         const DynamicsOptions& options,
+                                                         LinearisationInput input) {
   if (q.size() != qd.size() || q.size() != tau.size())
     throwBadInput("lineariseAlongTrajectory: q, qd and tau must have the same number of samples (" +
                   std::to_string(q.size()) + ", " + std::to_string(qd.size()) + ", " +
@@ -114,7 +196,8 @@ std::vector<RobotLinearisation> lineariseAlongTrajectory(const Robot& robot,
   out.reserve(q.size());
   for (size_t k = 0; k < q.size(); ++k) {
     try {
-      out.push_back(linearise(robot, q[k], qd[k], tau[k], options));
+      const VecX u = input == LinearisationInput::Voltage ? motorVoltage(robot, qd[k], tau[k]) : tau[k];
+      out.push_back(linearise(robot, q[k], qd[k], u, options, input));
     } catch (const Error& e) {
       const std::string msg = "sample " + std::to_string(k) + ": " + e.message();
       if (e.kind() == ErrorKind::BadInput) throwBadInput(msg);

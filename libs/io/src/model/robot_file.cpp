@@ -76,7 +76,7 @@ LinkInertia parseLink(const io::Value& v) {
 }
 
 Actuator parseActuator(const io::Value& v) {
-  v.allowKeys({"Jm", "G", "B", "Tc"});
+  v.allowKeys({"Jm", "G", "B", "Tc", "motor"});
   Actuator a;
   if (auto x = v.find("Jm")) a.Jm = x->nonNegative();
   if (auto x = v.find("G")) {
@@ -89,6 +89,13 @@ Actuator parseActuator(const io::Value& v) {
     if (tc[0] < 0 || tc[1] > 0) x->fail("expected Coulomb friction [Tc+, Tc-] with Tc+ >= 0 and Tc- <= 0");
     a.Tc_pos = tc[0];
     a.Tc_neg = tc[1];
+  }
+  if (auto m = v.find("motor")) {  // DC-motor armature circuit (spec/20 §8.4): the input becomes a voltage
+    m->allowKeys({"Kt", "Ke", "R", "L"});
+    a.Kt = m->at("Kt", "the torque constant in N·m/A").positive();
+    a.R = m->at("R", "the armature resistance in ohm").positive();
+    if (auto x = m->find("Ke")) a.Ke = x->nonNegative();
+    if (auto x = m->find("L")) a.L = x->nonNegative();
   }
   return a;
 }

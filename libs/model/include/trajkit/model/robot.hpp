@@ -52,6 +52,15 @@ struct Actuator {
   double B = 0;       ///< viscous friction, N·m·s/rad (motor side)
   double Tc_pos = 0;  ///< Coulomb friction for q̇ > 0, N·m (motor side)
   double Tc_neg = 0;  ///< Coulomb friction for q̇ < 0, N·m (motor side)
+  /// Optional DC-motor armature circuit (spec/20 §8.4, (5.16)–(5.17)): u = R i + L di/dt + Ke·G·q̇,
+  /// motor torque Kt·i, joint-side drive torque τ = G·Kt·i. All zero: the drive is commanded
+  /// in torque and only τ exists as an input.
+  double Kt = 0;  ///< torque constant c₂, N·m/A
+  double Ke = 0;  ///< back-EMF constant c₁, V·s/rad (motor side)
+  double R = 0;   ///< armature resistance, Ω
+  double L = 0;   ///< armature inductance, H (0: the current follows the voltage at once)
+  /// The actuator model says the input is the motor voltage.
+  bool voltageDriven() const { return Kt > 0 && R > 0; }
 };
 
 struct Robot {

@@ -1,5 +1,6 @@
-// fk, jacobian, ik: quick kinematics commands on a catalogue robot or a robot file.
+// fk, jacobian, ik, joint-rates: quick kinematics commands on a catalogue robot or a robot file.
 #include <iostream>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -8,6 +9,7 @@
 #include "trajkit/kinematics/forward.hpp"
 #include "trajkit/kinematics/inverse.hpp"
 #include "trajkit/kinematics/jacobian.hpp"
+#include "trajkit/kinematics/velocity_ik.hpp"
 #include "trajkit/io/yaml_value.hpp"
 #include "trajkit/core/error.hpp"
 
@@ -102,6 +104,49 @@ void addKinematicsCommands(CLI::App& app) {
       std::cout << "  " << (s.branch.empty() ? "numeric" : s.branch) << "  q = ["
                 << s.q.transpose().format(Eigen::IOFormat(Eigen::FullPrecision, 0, ", ")) << "]  residual "
                 << s.residual << (s.singular ? "  (singular)" : "") << (s.within_limits ? "" : "  (outside limits)") << "\n";
+  });
+
+  struct RatesArgs {
+    KinematicsArgs k;
+    std::string v, w, qd, a, eps, frame = "base";
+  };
+  auto rates = std::make_shared<RatesArgs>();
+  cmd = app.add_subcommand("joint-rates",
+                           "Velocity (and acceleration) inverse kinematics: qd = J^# [v; w] (2.33)/(2.41)/(2.46), "
+                           "qdd = J^# ([a; eps] - Jdot qd) (2.103)");
+  addCommonOptions(cmd, rates->k);
+  cmd->add_option("--v", rates->v, "TCP linear velocity vx,vy,vz (m/s)")->required();
+  cmd->add_option("--w", rates->w, "TCP angular velocity wx,wy,wz (rad/s)")->required();
+  cmd->add_option("--a", rates->a, "TCP linear acceleration ax,ay,az (m/s^2): also solve for qdd");
+  cmd->add_option("--eps", rates->eps, "TCP angular acceleration (rad/s^2), with --a (default 0,0,0)");
+  cmd->add_option("--frame", rates->frame, "base: v, w, a, eps in the base frame; tool: in the tool frame")
+      ->check(CLI::IsMember({"base", "tool"}));
+  cmd->callback([rates] {
+    const Robot robot = robotArgument(rates->k.robot);
+    const VecX q = jointArgument(robot, rates->k);
+    const JacobianFrame frame = rates->frame == "tool" ? JacobianFrame::Tool : JacobianFrame::World;
+    const Vec3 v = parseNumberList(rates->v, "--v", 3), w = parseNumberList(rates->w, "--w", 3);
+    if (rates->a.empty() && !rates->eps.empty()) throwBadInput("--eps: needs --a as well (the linear acceleration)");
+    const VelocityIkResult vel = velocityIK(robot, q, v, w, frame);
+    nlohmann::json out{{"qd", io::toJson(vel.qd)}, {"method", toString(vel.method)}, {"status", toString(vel.status)},
+                       {"rank", vel.rank}, {"sigma_min", vel.sigma_min}, {"residual", vel.residual}};
+    std::optional<AccelerationIkResult> acc;
+    if (!rates->a.empty()) {
+      const Vec3 a = parseNumberList(rates->a, "--a", 3);
+      const Vec3 eps = rates->eps.empty() ? Vec3::Zero() : Vec3(parseNumberList(rates->eps, "--eps", 3));
+      acc = accelerationIK(robot, q, vel.qd, a, eps, frame);
+      out["qdd"] = io::toJson(acc->qdd);
+      out["qdd_residual"] = acc->residual;
+    }
+    if (rates->k.json) {
+      printJson(out.dump());
+      return;
+    }
+    const Eigen::IOFormat row(Eigen::FullPrecision, 0, ", ");
+    std::cout << toString(vel.status) << " (" << toString(vel.method) << ", rank " << vel.rank << ", smallest singular value "
+              << vel.sigma_min << ")\n";
+    std::cout << "  qd  = [" << vel.qd.transpose().format(row) << "]  residual " << vel.residual << "\n";
+    if (acc) std::cout << "  qdd = [" << acc->qdd.transpose().format(row) << "]  residual " << acc->residual << "\n";
   });
 }
 

@@ -11,7 +11,7 @@ namespace trajkit::cli {
 
 void addProblemCommands(CLI::App& app);     // solve, check, kinds
 void addRobotsCommand(CLI::App& app);       // robots
-void addKinematicsCommands(CLI::App& app);  // fk, jacobian, ik
+void addKinematicsCommands(CLI::App& app);  // fk, jacobian, ik, joint-rates
 void addDynamicsCommands(CLI::App& app);    // inverse-dynamics, inertia, forward-dynamics
 
 /// "1,2,3" -> vector; `option` names the flag in errors; n >= 0 checks the length;

@@ -18,8 +18,8 @@ TEST(Cli, VersionAndHelp) {
   const CommandResult v = runTrajkit("--version");
   EXPECT_EQ(v.exit_code, 0);
   EXPECT_EQ(v.out.rfind("trajkit ", 0), 0u) << v.out;
-  for (const char* sub : {"solve", "check", "kinds", "robots", "fk", "jacobian", "ik", "inverse-dynamics", "inertia",
-                          "forward-dynamics"}) {
+  for (const char* sub : {"solve", "check", "kinds", "robots", "fk", "jacobian", "ik", "joint-rates", "inverse-dynamics",
+                          "inertia", "forward-dynamics"}) {
     const CommandResult h = runTrajkit(std::string(sub) + " --help");
     EXPECT_EQ(h.exit_code, 0) << sub;
     EXPECT_NE(h.out.find("Usage"), std::string::npos) << sub << ": " << h.out;
@@ -83,6 +83,31 @@ TEST(Cli, DynamicsTermSwitches) {
   const nlohmann::json with = jsonOf(runTrajkit("inertia puma560 --q 0,-0.5,1,0,0.3,0 --json"));
   const nlohmann::json without = jsonOf(runTrajkit("inertia puma560 --q 0,-0.5,1,0,0.3,0 --no-armature --json"));
   EXPECT_NEAR(with["M"][1][1].get<double>() - without["M"][1][1].get<double>(), 107.815 * 107.815 * 200e-6, 1e-9);
+}
+
+TEST(Cli, JointRatesReproduceTheJacobianRates) {
+  // qd → [v; w] = J qd by `jacobian`, then `joint-rates` must give qd back (2.33); the qdd for a
+  // commanded acceleration must satisfy [a; eps] = J qdd + Jdot qd exactly (its residual).
+  const std::string q = "0.1,-0.5,0.4,0.3,0.6,-0.2";
+  const nlohmann::json J = jsonOf(runTrajkit("jacobian puma560 --q " + q + " --json"))["J"];
+  const double qd[6] = {0.3, -0.2, 0.5, 0.1, -0.4, 0.25};
+  double y[6] = {0, 0, 0, 0, 0, 0};
+  for (int r = 0; r < 6; ++r)
+    for (int c = 0; c < 6; ++c) y[r] += J[r][c].get<double>() * qd[c];
+  char args[512];
+  std::snprintf(args, sizeof args, " --v %.17g,%.17g,%.17g --w %.17g,%.17g,%.17g", y[0], y[1], y[2], y[3], y[4], y[5]);
+  const nlohmann::json j = jsonOf(runTrajkit("joint-rates puma560 --q " + q + args + " --a 0,0,0 --json"));
+  EXPECT_EQ(j["method"], "inverse");
+  EXPECT_EQ(j["status"], "ok");
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(j["qd"][i].get<double>(), qd[i], 1e-12) << i;
+  EXPECT_LT(j["qdd_residual"].get<double>(), 1e-12);
+  // At q = 0 the Puma's wrist is singular (θ5 = 0): rank 5, flagged, still finite.
+  const nlohmann::json s = jsonOf(runTrajkit("joint-rates puma560 --q 0,0,0,0,0,0 --v 0.1,0,0 --w 0,0,0 --json"));
+  EXPECT_EQ(s["status"], "singular");
+  EXPECT_EQ(s["rank"], 5);
+  const CommandResult bad = runTrajkit("joint-rates puma560 --q 0,0,0,0,0,0 --v 0.1,0,0 --w 0,0,0 --eps 0,0,1");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(bad.err, "trajkit: error: --eps: needs --a as well (the linear acceleration)\n");
 }
 
 TEST(Cli, SingularInertiaIsANumericalFailure) {

@@ -1,6 +1,7 @@
 // Frequency-domain compensator (E.2): REF-E2 and the identity QF = KP + HR.
 #include "control_test_helpers.hpp"
 #include "trajkit/control/decoupling.hpp"
+#include "trajkit/control/coprime_factorization.hpp"
 #include "trajkit/control/frequency_design.hpp"
 
 using namespace trajkit;
@@ -64,4 +65,41 @@ TEST(Bstar, EqualsGilbertMatrixWithRelativeDegrees) {
     EXPECT_TRUE(MatNear(bs.Bstar, g.Dg, 1e-9));
     for (size_t i = 0; i < 2; ++i) EXPECT_EQ(bs.f[i], g.d[i] + 1);
   }
+}
+
+TEST(Wolovich, PipelineFromMinimalFactorization) {
+  // E.1 → E.2: W from a 3-state 2×2 plant, W = R P^{-1} minimal, F = P − Γ_c[P] diag(ψ_j)
+  // ([spec] recipe: same column degrees and Γ_c as P), then the compensator (E.11)–(E.18).
+  const Mat A = M(3, 3, {0, 1, 0, -2, -3, 1, 1, 0, -1}), B = M(3, 2, {0, 1, 1, 0, 1, 1}),
+            C = M(2, 3, {1, 0, 0, 0, 1, 1});
+  const TransferMatrix W = ss2tf(makeStateSpace(A, B, C));
+  const auto f = minimalRightFactorization(W);
+  ASSERT_EQ(f.mcmillanDegree, 3);
+  const std::vector<int> d = f.P.colDegrees();
+  const double psiRoots[] = {-2, -3, -4};
+  std::vector<Polynomial> psi;
+  CVec want(3);
+  for (size_t j = 0, k = 0; j < d.size(); ++j) {
+    CVec r(d[j]);
+    for (int t = 0; t < d[j]; ++t, ++k) r(t) = want(static_cast<Eigen::Index>(k)) = psiRoots[k];
+    psi.push_back(Polynomial::fromRoots(r));
+  }
+  const PolyMatrix Pd = PolyMatrix::constant(f.P.leadingColCoeff()) * PolyMatrix::diagonal(psi);
+  const PolyMatrix F = f.P - Pd;
+  for (size_t j = 0; j < d.size(); ++j) EXPECT_LT(F.colDegree(static_cast<int>(j)), d[j]);  // (E.14)
+  // State-space equivalent of F(s): u = F_l x + Gv on the structure-theorem realisation.
+  const StateSpace real = controllableRealization(f.R, f.P);
+  const Mat Fl = partialStateGain(F, d);
+  EXPECT_TRUE(SpectrumNear(eigenvalues(real.A + real.B * Fl), want, 1e-8));
+  int nu = 0;
+  for (int di : observabilityIndices(real.A, real.C).d) nu = std::max(nu, di);
+  CVec q(2 * (nu - 1));
+  for (Eigen::Index i = 0; i < q.size(); ++i) q(i) = -6.0 - static_cast<double>(i);
+  const auto w = wolovichCompensator(f.R, f.P, F, q);
+  EXPECT_EQ(w.nu, nu);
+  EXPECT_LT(w.identityResidual, 1e-9 * std::max(1.0, F.maxAbsCoeff()));
+  // Closed-loop characteristic polynomial det Q · det(P − F) has the chosen roots.
+  CVec all(q.size() + want.size());
+  all << q, want;
+  EXPECT_TRUE(SpectrumNear((w.Q.det() * (f.P - F).det()).trimmed(1e-10).roots(), all, 1e-7));
 }

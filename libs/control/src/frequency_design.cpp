@@ -9,42 +9,6 @@
 
 namespace trajkit::control {
 
-int PolyMatrix::colDegree(int j) const {
-  int d = -1;
-  for (int i = 0; i < rows_; ++i) d = std::max(d, (*this)(i, j).degree());
-  return d;
-}
-
-PolyMatrix PolyMatrix::operator*(const PolyMatrix& o) const {
-  if (cols_ != o.rows_) throwBadInput("polynomial matrix product: inner dimensions differ");
-  PolyMatrix r(rows_, o.cols_);
-  for (int i = 0; i < rows_; ++i)
-    for (int j = 0; j < o.cols_; ++j)
-      for (int k = 0; k < cols_; ++k) r(i, j) += (*this)(i, k) * o(k, j);
-  return r;
-}
-
-PolyMatrix PolyMatrix::operator+(const PolyMatrix& o) const {
-  if (rows_ != o.rows_ || cols_ != o.cols_) throwBadInput("polynomial matrix sum: sizes differ");
-  PolyMatrix r(rows_, cols_);
-  for (size_t k = 0; k < e_.size(); ++k) r.e_[k] = e_[k] + o.e_[k];
-  return r;
-}
-
-PolyMatrix PolyMatrix::operator-(const PolyMatrix& o) const {
-  if (rows_ != o.rows_ || cols_ != o.cols_) throwBadInput("polynomial matrix difference: sizes differ");
-  PolyMatrix r(rows_, cols_);
-  for (size_t k = 0; k < e_.size(); ++k) r.e_[k] = e_[k] - o.e_[k];
-  return r;
-}
-
-CMat PolyMatrix::eval(Complex s) const {
-  CMat M(rows_, cols_);
-  for (int i = 0; i < rows_; ++i)
-    for (int j = 0; j < cols_; ++j) M(i, j) = (*this)(i, j).eval(s);
-  return M;
-}
-
 namespace {
 std::vector<int> columnDegrees(const PolyMatrix& R, const PolyMatrix& P) {
   std::vector<int> d(static_cast<size_t>(P.cols()));

@@ -5,29 +5,10 @@
 #include <vector>
 
 #include "trajkit/control/polynomial.hpp"
+#include "trajkit/control/polynomial_matrix.hpp"
 #include "trajkit/control/transfer.hpp"
 
 namespace trajkit::control {
-
-/// Dense matrix of real polynomials.
-class PolyMatrix {
- public:
-  PolyMatrix() = default;
-  PolyMatrix(int rows, int cols) : rows_(rows), cols_(cols), e_(static_cast<size_t>(rows * cols)) {}
-  int rows() const { return rows_; }
-  int cols() const { return cols_; }
-  Polynomial& operator()(int i, int j) { return e_[static_cast<size_t>(i * cols_ + j)]; }
-  const Polynomial& operator()(int i, int j) const { return e_[static_cast<size_t>(i * cols_ + j)]; }
-  int colDegree(int j) const;  ///< ∂c_j (−1 for a zero column)
-  PolyMatrix operator*(const PolyMatrix& o) const;
-  PolyMatrix operator+(const PolyMatrix& o) const;
-  PolyMatrix operator-(const PolyMatrix& o) const;
-  CMat eval(Complex s) const;
-
- private:
-  int rows_ = 0, cols_ = 0;
-  std::vector<Polynomial> e_;
-};
 
 /// (E.15a) M_ek of size k(p+m) × (n+mk), column block j in ascending powers 0..d_j+k−1 with
 /// d_j = max(∂c_j R, ∂c_j P) (E.15c).

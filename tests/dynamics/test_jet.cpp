@@ -69,6 +69,30 @@ TEST(Jet, ForwardDynamicsAndInertiaDerivatives) {
   }
 }
 
+// At an equilibrium (τ = g(q), q̇ = 0) every q̈ is exactly zero; its derivatives must still be
+// right (Eigen 3.4's triangular solve would drop them: see forward_dynamics.hxx).
+TEST(Jet, ForwardDynamicsDerivativesAtAnEquilibrium) {
+  const Robot r = randomChain(3150, 6);
+  std::mt19937 rng(3150);
+  const VecX q = randomVector(rng, 6, kPi), zero = VecX::Zero(6);
+  DynamicsOptions noCoulomb;
+  noCoulomb.friction = false;
+  // τ from the same Jet kernel that forms forwardDynamics' bias, so that q̈ is exactly zero.
+  const VecXT<Jet12> tauJ = rnea(r, constant<12>(q), constant<12>(zero), constant<12>(zero), noCoulomb);
+  VecX tau(6);
+  for (int i = 0; i < 6; ++i) tau[i] = tauJ[i].a;
+  const VecXT<Jet12> qdd = forwardDynamics(r, seed<12>(q, 0), seed<12>(zero, 6), constant<12>(tau), noCoulomb);
+  for (int i = 0; i < 6; ++i) ASSERT_EQ(qdd[i].a, 0.0);
+  const double h = 1e-6;
+  for (int k = 0; k < 12; ++k) {
+    VecX xp[2] = {q, zero}, xm[2] = {q, zero};
+    xp[k / 6][k % 6] += h;
+    xm[k / 6][k % 6] -= h;
+    const VecX fd = (forwardDynamics(r, xp[0], xp[1], tau, noCoulomb) - forwardDynamics(r, xm[0], xm[1], tau, noCoulomb)) / (2 * h);
+    for (int i = 0; i < 6; ++i) EXPECT_NEAR(qdd[i].v[k], fd[i], 1e-6 * (1 + std::abs(fd[i]))) << i << " " << k;
+  }
+}
+
 TEST(Jet, AnalyticIdentities) {
   for (unsigned s = 3200; s < 3206; ++s) {
     const int n = 2 + static_cast<int>(s % 5);

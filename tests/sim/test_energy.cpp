@@ -85,7 +85,8 @@ TEST(PumaEnergy, Rk4ConservesEnergyToTheSpecBound) {
 /// Friction: RK4 with the full model (viscous and Coulomb), and Dormand–Prince with viscous
 /// friction only. (With Coulomb friction a joint that sticks makes q̇ chatter around 0, where the
 /// friction torque jumps; the error control then shrinks the steps to the chattering scale and
-/// the adaptive run becomes very slow, so the adaptive case leaves Coulomb friction out.)
+/// the adaptive run becomes very slow, so the adaptive case leaves the exact Coulomb model out;
+/// test_regularised_friction.cpp covers Dormand–Prince with regularised Coulomb friction.)
 class PumaFriction : public ::testing::TestWithParam<Integrator> {};
 
 TEST_P(PumaFriction, EnergyDecreasesMonotonically) {

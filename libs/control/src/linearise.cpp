@@ -166,7 +166,12 @@ RobotLinearisation linearise(const Robot& robot, const VecX& q0, const VecX& qd0
   if (options.friction)
     for (int i = 0; i < n; ++i) {
       const Actuator& a = robot.actuators[size_t(i)];
-      if (qd0[i] == 0.0 && (a.Tc_pos != 0.0 || a.Tc_neg != 0.0)) out.coulombKinks.push_back(i);
+      // A regularised joint (Tc_velocity > 0) has no jump: the Jacobian holds its slope at rest,
+      // exact for symmetric friction; asymmetric friction keeps a slope kink there (the Jacobian
+      // holds the mean of the one-sided slopes, see dynamics/friction.hpp), so it stays listed.
+      const bool jump = a.Tc_pos != 0.0 || a.Tc_neg != 0.0;
+      const bool smooth = a.Tc_velocity > 0.0 && a.Tc_pos == -a.Tc_neg;
+      if (qd0[i] == 0.0 && jump && !smooth) out.coulombKinks.push_back(i);
     }
   return out;
 }

@@ -58,6 +58,9 @@ void validate(const Robot& robot) {
     if (!std::isfinite(a.B) || a.B < 0) throwBadInput("expected B >= 0", {"", 0, 0, jointKey(i, "actuator.B")});
     if (!std::isfinite(a.Tc_pos) || !std::isfinite(a.Tc_neg) || a.Tc_pos < 0 || a.Tc_neg > 0)
       throwBadInput("expected Coulomb friction Tc = [Tc+ >= 0, Tc- <= 0]", {"", 0, 0, jointKey(i, "actuator.Tc")});
+    if (!std::isfinite(a.Tc_velocity) || a.Tc_velocity < 0)
+      throwBadInput("expected a finite Coulomb regularisation width Tc_velocity >= 0 (rad/s or m/s; 0 = exact sign)",
+                    {"", 0, 0, jointKey(i, "actuator.Tc_velocity")});
     const bool anyMotor = a.Kt != 0 || a.Ke != 0 || a.R != 0 || a.L != 0;
     if (anyMotor && !(std::isfinite(a.Kt) && a.Kt > 0 && std::isfinite(a.R) && a.R > 0 && std::isfinite(a.Ke) &&
                       a.Ke >= 0 && std::isfinite(a.L) && a.L >= 0))

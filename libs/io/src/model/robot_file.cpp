@@ -76,7 +76,7 @@ LinkInertia parseLink(const io::Value& v) {
 }
 
 Actuator parseActuator(const io::Value& v) {
-  v.allowKeys({"Jm", "G", "B", "Tc", "motor"});
+  v.allowKeys({"Jm", "G", "B", "Tc", "Tc_velocity", "motor"});
   Actuator a;
   if (auto x = v.find("Jm")) a.Jm = x->nonNegative();
   if (auto x = v.find("G")) {
@@ -90,6 +90,8 @@ Actuator parseActuator(const io::Value& v) {
     a.Tc_pos = tc[0];
     a.Tc_neg = tc[1];
   }
+  // Coulomb regularisation width, rad/s or m/s (joint side); 0 = the exact sign function.
+  if (auto x = v.find("Tc_velocity")) a.Tc_velocity = x->nonNegative();
   if (auto m = v.find("motor")) {  // DC-motor armature circuit (spec/20 §8.4): the input becomes a voltage
     m->allowKeys({"Kt", "Ke", "R", "L"});
     a.Kt = m->at("Kt", "the torque constant in N·m/A").positive();

@@ -4,6 +4,7 @@
 #include "trajkit/dynamics/crba.hpp"
 #include "trajkit/dynamics/energy.hpp"
 #include "trajkit/dynamics/forward_dynamics.hpp"
+#include "trajkit/dynamics/friction.hpp"
 #include "trajkit/dynamics/lagrange.hpp"
 #include "trajkit/dynamics/options.hpp"
 #include "trajkit/dynamics/regressor.hpp"

@@ -9,7 +9,10 @@
 //   p[10m + 4(i−1) + 0..3] = joint i: [ Jm, B, Tc_pos, Tc_neg ] (motor side, as in Actuator)
 //       Jm enters through the rotor terms (G²Jm and the gyroscopic couplings), B through
 //       G²B q̇, Tc_pos through |G|·[q̇ > 0], Tc_neg through |G|·[q̇ < 0] (two columns, so that
-//       asymmetric Coulomb friction is identifiable; both are zero at q̇ = 0).
+//       asymmetric Coulomb friction is identifiable; both are zero at q̇ = 0). With a
+//       regularised joint (Actuator::Tc_velocity = v_s > 0) the columns are |G|·w⁺(q̇), |G|·w⁻(q̇)
+//       of friction.hpp (|G|·s(q̇/v_s) on the side of q̇ inside |q̇| < v_s): v_s is a model
+//       constant, not a parameter, so Y p stays linear in p.
 // The shape of Y does not depend on the options; switched-off terms give zero columns
 // (armature → Jm columns, friction → B and Tc columns, gravity → the gravity part of the link
 // columns). Y never divides by a mass, so any p (also non-physical) is valid for Y p.

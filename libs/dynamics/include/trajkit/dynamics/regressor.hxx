@@ -83,8 +83,14 @@ void regressor(const Robot& robot, const VecXT<S>& q, const VecXT<S>& qd, const 
     }
     if (opt.friction) {
       Y(i, col + 1) = S(act.G * act.G) * qd[i];
-      if (qd[i] > S(0)) Y(i, col + 2) = S(std::abs(act.G));
-      if (qd[i] < S(0)) Y(i, col + 3) = S(std::abs(act.G));
+      if (inCoulombBand(act, qd[i])) {  // regularised: |G|·w⁺, |G|·w⁻ (friction.hpp), still linear in Tc
+        const CoulombWeights<S> cw = coulombWeights(act, qd[i]);
+        Y(i, col + 2) = S(std::abs(act.G)) * cw.pos;
+        Y(i, col + 3) = S(std::abs(act.G)) * cw.neg;
+      } else {
+        if (qd[i] > S(0)) Y(i, col + 2) = S(std::abs(act.G));
+        if (qd[i] < S(0)) Y(i, col + 3) = S(std::abs(act.G));
+      }
     }
   }
 }

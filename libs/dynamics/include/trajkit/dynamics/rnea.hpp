@@ -39,7 +39,8 @@ template <class S>
 void computeGravity(const Robot& robot, const VecXT<S>& q, DynamicsWorkspaceT<S>& ws, VecXT<S>& g);
 
 /// Link-side friction τ_f,i = G_i² B_i q̇_i + |G_i| Tc_i(sign q̇_i) (Tc_pos for q̇ > 0, Tc_neg
-/// for q̇ < 0, zero at q̇ = 0: no stiction model).
+/// for q̇ < 0, zero at q̇ = 0: no stiction model). With Actuator::Tc_velocity > 0 the sign is
+/// regularised inside |q̇_i| < Tc_velocity (friction.hpp); unchanged outside that band.
 template <class S>
 VecXT<S> frictionTorques(const Robot& robot, const VecXT<S>& qd);
 

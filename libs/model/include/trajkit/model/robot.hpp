@@ -52,6 +52,11 @@ struct Actuator {
   double B = 0;       ///< viscous friction, N·m·s/rad (motor side)
   double Tc_pos = 0;  ///< Coulomb friction for q̇ > 0, N·m (motor side)
   double Tc_neg = 0;  ///< Coulomb friction for q̇ < 0, N·m (motor side)
+  /// Coulomb regularisation width v_s, rad/s or m/s (joint side; ≥ 0). 0: the exact
+  /// discontinuous sign(q̇). > 0: sign(q̇) becomes s(q̇/v_s), s(x) = x(3 − x²)/2 for |x| < 1
+  /// and exactly ±1 beyond (C¹; see trajkit/dynamics/friction.hpp), so an adaptive integrator
+  /// can bring the joint to rest. Not a dynamic parameter (the regressor stays linear in Tc).
+  double Tc_velocity = 0;
   /// Optional DC-motor armature circuit (spec/20 §8.4, (5.16)–(5.17)): u = R i + L di/dt + Ke·G·q̇,
   /// motor torque Kt·i, joint-side drive torque τ = G·Kt·i. All zero: the drive is commanded
   /// in torque and only τ exists as an input.

@@ -15,7 +15,9 @@ enum class Integrator {
   /// the torque jumps there), log samples inside a step from the method's dense output.
   /// Caveat: with Coulomb friction, a joint that sticks (|load| < friction at q̇ = 0) makes q̇
   /// chatter around 0 where the friction torque jumps; the error control then takes tiny steps
-  /// and the run gets very slow (max_steps ends it). Use RK4 or friction-free cases there.
+  /// and the run gets very slow (max_steps ends it). Regularising the Coulomb friction
+  /// (Actuator::Tc_velocity > 0) removes the jump, and then this integrator handles sticking
+  /// joints; with the exact model use RK4.
   DormandPrince,
 };
 

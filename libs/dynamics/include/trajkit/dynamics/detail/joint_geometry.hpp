@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>  // cross products
 
 #include "trajkit/core/error.hpp"
+#include "trajkit/dynamics/friction.hpp"
 #include "trajkit/dynamics/workspace.hpp"
 #include "trajkit/model/robot.hpp"
 
@@ -87,9 +88,16 @@ inline void checkRobot(const Robot& robot) {
 inline Vec3 gravityInK0(const Robot& robot) { return robot.base.R.transpose() * robot.gravity; }
 
 /// Link-side Coulomb + viscous friction of one joint: G²B q̇ + |G| Tc(sign q̇)   (spec/20 §8.4)
+/// With Actuator::Tc_velocity > 0, sign q̇ is regularised inside |q̇| < Tc_velocity
+/// (trajkit/dynamics/friction.hpp); outside the band, and always for the exact model, the
+/// expression is the original one, so those results are bit-identical.
 template <class S>
 inline S frictionTorque(const Actuator& act, const S& qd) {
   S tau = S(act.G * act.G * act.B) * qd;
+  if (inCoulombBand(act, qd)) {
+    const CoulombWeights<S> w = coulombWeights(act, qd);
+    return tau + S(std::abs(act.G) * act.Tc_pos) * w.pos + S(std::abs(act.G) * act.Tc_neg) * w.neg;
+  }
   if (qd > S(0)) tau += S(std::abs(act.G) * act.Tc_pos);
   else if (qd < S(0)) tau += S(std::abs(act.G) * act.Tc_neg);
   return tau;

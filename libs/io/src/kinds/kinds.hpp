@@ -18,6 +18,7 @@ ProblemKind designKalmanKind();
 ProblemKind designC2dKind();
 ProblemKind designObserverKind();
 ProblemKind designDecoupleKind();
+ProblemKind designPidKind();
 ProblemKind designRobotServoKind();
 
 /// The registry, in listing order (problem_kinds.cpp).

@@ -16,6 +16,7 @@ std::vector<ProblemKind> allProblemKinds() {
       designKalmanKind(),
       designObserverKind(),
       designDecoupleKind(),
+      designPidKind(),
       designRobotServoKind(),
   };
 }

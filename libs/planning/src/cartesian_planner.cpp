@@ -109,8 +109,12 @@ CartesianPlan CartesianPlan::build(const Frame& T0mStart,
     const Frame posBp = coordC.inverse() * current * via.tool;
     const Frame posB = reexpress(prev.coord.at(s), prev.pos, prev.tool, coordC, via.tool);
     const Frame& posC = via.pos;
+    // The stop copy of an exact / the final goal has C = B: T = max(0, 2τ) = 2τ (§S3.2 [DER]),
+    // as in the joint planner. The goal's T_min (S2.5) bounds the segment ARRIVING at the goal
+    // (the first copy), not the stop, which would otherwise wait T_min − τ at rest.
+    const double Tmin = duplicate ? 0.0 : via.Tmin;
     const double T = CartesianSegment::segmentTime(options.orientation, posBp, posB, posC,
-                                                   options.limits, tau, via.Tmin);
+                                                   options.limits, tau, Tmin);
     PlannedSegment ps;
     ps.segment = CartesianSegment(options.orientation, kind, posBp, posB, posC, tau, T);
     ps.coord = via.coord;
@@ -141,6 +145,13 @@ CartesianState CartesianPlan::atSegment(int k, double tRelative) const {
   // (4.124)–(4.127) with A⋆ = A_COORD (rel is expressed in COORD_C, R_rel = A_POS(t))
   out.rates = flangeRates(ps.coord.originVelocity(cs.sd), ps.coord.originAcceleration(cs.sdd),
                           coord.R, rel.pos.R, rel.dp, rel.ddp, rel.omega, rel.epsilon, ps.tool);
+  return out;
+}
+
+std::vector<double> CartesianPlan::switchTimes() const {
+  std::vector<double> out;
+  for (const PlannedSegment& ps : segments_) out.push_back(ps.start);
+  if (!segments_.empty()) out.push_back(duration());
   return out;
 }
 
@@ -263,15 +274,23 @@ CartesianTrajectory planCartesian(const Robot& robot, const VecX& q_start,
     return options.indicator ? options.indicator(robot, q) : indicators(robot, q);
   };
 
-  // FixedRate sampling: t_k = kΔt, plus the end time if it is not a multiple of Δt.
   const double tEnd = plan.duration() + options.hold_time;
   std::vector<double> times;
-  for (long k = 0;; ++k) {
-    const double t = k * options.dt;
-    if (t > tEnd + 1e-9 * options.dt) break;
-    times.push_back(t);
+  if (options.sampling == SamplingMode::Book) {
+    // §S5.2 [IMPL] Book: every replanning instant exactly, Δt inside, the last step shortened;
+    // the hold is one more interval [duration, tEnd] sampled the same way.
+    std::vector<double> switches = plan.switchTimes();
+    if (tEnd > switches.back()) switches.push_back(tEnd);
+    times = bookSampleTimes(switches, options.dt);
+  } else {
+    // FixedRate sampling: t_k = kΔt, plus the end time if it is not a multiple of Δt.
+    for (long k = 0;; ++k) {
+      const double t = k * options.dt;
+      if (t > tEnd + 1e-9 * options.dt) break;
+      times.push_back(t);
+    }
+    if (tEnd - times.back() > 1e-9 * options.dt) times.push_back(tEnd);
   }
-  if (tEnd - times.back() > 1e-9 * options.dt) times.push_back(tEnd);
 
   VecX qPrev = q_start;
   std::string branch = branchOf(q_start);

@@ -62,6 +62,9 @@ CartesianTrajectory pursueCartesian(const Robot& robot, const VecX& q_start,
   if (vias.empty()) throwBadInput("Cartesian pursuit needs at least one via point");
   const double dt = options.dt;
   if (!(dt > 0)) throwBadInput("Cartesian pursuit: the sampling period dt must be positive");
+  // the pursuit is a recursion over uniform ticks (4.67): it has no Book sampling
+  if (options.sampling != SamplingMode::FixedRate)
+    throwBadInput("Cartesian pursuit: only SamplingMode::FixedRate applies (uniform ticks of (4.67))");
   // §4.5.1: discontinuous acceleration, τ by (4.55) unless given
   const double tau = options.tau ? *options.tau
                                  : tauCartesian(options.limits.v_max, options.limits.a_max,
@@ -91,7 +94,9 @@ CartesianTrajectory pursueCartesian(const Robot& robot, const VecX& q_start,
     const GoalFn goal = [&via](double s) { return via.T0m(s); };
     labels.push_back(via.label);
     const double s0 = sAt(tAbs);
-    CartesianPursuit P(pose, prevGoal(s0), goal(s0), options.limits, tau, dt, via.Tmin);
+    // the stop copy (C = B) takes 2τ (§S3.2 [DER]); T_min is the arriving segment's bound
+    const double Tmin = sequence[k].second ? 0.0 : via.Tmin;
+    CartesianPursuit P(pose, prevGoal(s0), goal(s0), options.limits, tau, dt, Tmin);
     const bool last = k + 1 == sequence.size();
     // switch at the first tick with t ≥ T − τ; the last segment runs to T and is then held
     const double tStop = last ? P.T() + options.hold_time : P.T() - tau;

@@ -54,8 +54,7 @@ SampledTrajectory sampleFixedRate(const StateFunction& f, int dim, double t0, do
   return sampleAt(f, dim, times);
 }
 
-SampledTrajectory sampleBook(const StateFunction& f, int dim, const std::vector<double>& switches,
-                             double dt) {
+std::vector<double> bookSampleTimes(const std::vector<double>& switches, double dt) {
   checkDt(dt, "dt");
   if (switches.size() < 2) throwBadInput("book sampling needs at least one segment");
   std::vector<double> times{switches.front()};
@@ -70,7 +69,12 @@ SampledTrajectory sampleBook(const StateFunction& f, int dim, const std::vector<
     }
     times.push_back(b);  // the switch sample, emitted once (old P and new P agree there)
   }
-  return sampleAt(f, dim, times);
+  return times;
+}
+
+SampledTrajectory sampleBook(const StateFunction& f, int dim, const std::vector<double>& switches,
+                             double dt) {
+  return sampleAt(f, dim, bookSampleTimes(switches, dt));
 }
 
 StateFunction stateFunction(const Trajectory& traj) {

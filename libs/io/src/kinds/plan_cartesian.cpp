@@ -121,7 +121,13 @@ CartesianSetup readSetup(const Value& root, const ProblemContext& context) {
       for (const char* k : {"blend", "orientation"})
         if (root.has(k)) root.at(k, "").fail(std::string("'") + k + "' does not apply to the pursuit (pursuit: true, book 4.5.1)");
   }
-  s.sampling = readSampling(root.find("sampling"), {"fixed", "coarse_fine"});
+  s.sampling = readSampling(root.find("sampling"), {"fixed", "book", "coarse_fine"});
+  if (s.sampling.mode == "book") {
+    // §S5.2 [IMPL] Book: the replanning instants exactly, Δt inside (as plan.joint's mode: book)
+    if (s.pursuit)
+      root.at("sampling", "").at("mode", "").fail("mode: book does not apply to the pursuit (pursuit: true steps by the fixed period; use mode: fixed)");
+    s.options.sampling = SamplingMode::Book;
+  }
   s.options.dt = s.sampling.mode == "coarse_fine" ? s.sampling.coarse_period : s.sampling.period;
 
   const std::vector<Value> items = root.at("via_points", "a list of goal frames {pos: FRAME, coord: ..., tool: ...}").list(1);

@@ -19,7 +19,9 @@
 // Switching (S5.2, S8.2 [IMPL]): the next segment is planned at relative time T−τ with
 // B′ := the current pose. Start from rest (B′ = B = start pose); the final via point is
 // appended twice (S3.2), so the robot stops on it exactly and then holds it (tracking the
-// conveyor if its COORD moves).
+// conveyor if its COORD moves). An exact point is appended twice too. The stop copy (C = B)
+// takes T = 2τ (§S3.2 [DER], as the joint planner): it stops at rest on the goal at relative
+// τ = T − τ; the goal's T_min bounds only the segment arriving at it.
 #include <functional>
 #include <optional>
 #include <string>
@@ -32,6 +34,7 @@
 #include "trajkit/planning/angular_motion.hpp"
 #include "trajkit/planning/blend.hpp"
 #include "trajkit/planning/orientation.hpp"
+#include "trajkit/planning/sampling.hpp"
 #include "trajkit/planning/task_frames.hpp"
 
 namespace trajkit {
@@ -70,6 +73,11 @@ struct CartesianPlannerOptions {
   std::optional<double> tau;
   /// Sampling period Δt of the output (FixedRate: uniform multiples of Δt, plus the end time).
   double dt = 0.01;
+  /// Where the samples are placed (§S5.2 [IMPL], as in the joint planner). FixedRate (default):
+  /// t = kΔt, plus the end time. Book: bookSampleTimes over CartesianPlan::switchTimes() (every
+  /// segment starts on its replanning instant exactly and steps by Δt, the last step shortened),
+  /// and the hold after the stop as one more such interval ending on duration() + hold_time.
+  SamplingMode sampling = SamplingMode::FixedRate;
   /// Time the final pose is held (and tracked on a moving conveyor) after the stop.
   double hold_time = 0.0;
   JointRateMethod joint_rates = JointRateMethod::Jacobian;
@@ -170,6 +178,9 @@ class CartesianPlan {
   CartesianState atSegment(int segment, double tRelative) const;
 
   double duration() const { return segments_.empty() ? 0.0 : segments_.back().end(); }
+  /// Absolute replanning instants (relative −τ of every segment, = T−τ of the one before),
+  /// then duration(): the switches of the Book sampling (as Trajectory::switchTimes).
+  std::vector<double> switchTimes() const;
   double tau() const { return tau_; }
   const std::vector<PlannedSegment>& segments() const { return segments_; }
 

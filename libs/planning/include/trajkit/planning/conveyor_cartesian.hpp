@@ -46,7 +46,8 @@ class CartesianPursuit {
 /// B := the previous goal (moving), C := the next; the final point is repeated (S3.2) and then
 /// pursued (tracked, one sample behind) for options.hold_time. q by inverse geometry with
 /// branch continuity; v, ω, q̇ by central differences of the samples (backward at the ends);
-/// a, ε and q̈ by second differences.
+/// a, ε and q̈ by second differences. Samples every options.dt (options.sampling must be
+/// FixedRate; Book is bad input).
 CartesianTrajectory pursueCartesian(const Robot& robot, const VecX& q_start,
                                     const std::vector<CartesianViaPoint>& vias,
                                     const CartesianPlannerOptions& options,

@@ -36,8 +36,14 @@ enum class SamplingMode {
 SampledTrajectory sampleFixedRate(const StateFunction& f, int dim, double t0, double t1,
                                   double dt);
 
-/// Book mode over the absolute switch instants b₀ < b₁ < … < b_n (segment j is [b_j, b_{j+1}]):
-/// samples b_j, b_j + Δt, …, then b_{j+1} exactly; b_{j+1} is emitted once.
+/// The sample times of the Book mode over the absolute switch instants b₀ < b₁ < … < b_n
+/// (segment j is [b_j, b_{j+1}]): b_j, b_j + Δt, …, then b_{j+1} exactly (the shortened last
+/// step of §4.4.1 step 3); b_{j+1} is emitted once. A step within 1e-9·Δt of b_{j+1} is merged
+/// into it. Shared by the joint (sampleBook) and the Cartesian planner (planCartesian). Throws
+/// (bad input) unless Δt > 0, n ≥ 1 and the b_j increase strictly.
+std::vector<double> bookSampleTimes(const std::vector<double>& switches, double dt);
+
+/// Book mode: f at bookSampleTimes(switches, dt).
 SampledTrajectory sampleBook(const StateFunction& f, int dim, const std::vector<double>& switches,
                              double dt);
 

@@ -105,7 +105,9 @@ struct CartesianViaPoint {
   Frame pos;
   Frame tool;              ///< TOOL: T_{m,E}, or T_{m,E}·T_{E,OBJ} after grasping
   std::string label;       ///< named in errors and in the output ("APPROACH", "MOVE", ...)
-  double Tmin = 0;         ///< optional minimum segment duration (S2.5 [IMPL])
+  /// Optional minimum duration of the segment ARRIVING at this point (S2.5 [IMPL]); the stop
+  /// copy of an exact / the final point always takes 2τ (§S3.2 [DER]).
+  double Tmin = 0;
   bool exact = false;      ///< pass exactly (stop): the point is duplicated   (4.22)
 
   /// T_{0,m} of the goal for conveyor travel s   (4.46)

@@ -16,68 +16,13 @@
 #include "trajkit/kinematics/inverse.hpp"
 #include "trajkit/planning/cartesian_planner.hpp"
 
+#include "cartesian_fixtures.hpp"
+
 using namespace trajkit;
 
 namespace {
 
-const Robot& puma() {
-  static const Robot r = loadRobot("puma560");
-  return r;
-}
-
-VecX q6(double a, double b, double c, double d, double e, double f) {
-  VecX q(6);
-  q << a, b, c, d, e, f;
-  return q;
-}
-
-const VecX kStart = q6(0.2, -0.6, 0.3, 0.4, 0.8, -0.3);
-const std::vector<VecX> kGoals = {q6(0.5, -0.4, 0.1, 0.6, 1.0, 0.2), q6(0.0, -0.8, 0.45, 0.2, 0.6, -0.5),
-                                  q6(0.3, -0.5, 0.2, -0.2, 0.9, 0.4)};
-
-const Frame kCoord(rotZ(0.3), Vec3(0.1, 0.2, -0.05));  // a table frame in K0
-const Frame kTool(rotX(0.2), Vec3(0.0, 0.02, 0.1));     // TOOL = T_{m,E}
-
-std::vector<CartesianViaPoint> viaPoints() {
-  std::vector<CartesianViaPoint> vias;
-  int i = 0;
-  for (const VecX& q : kGoals) {
-    CartesianViaPoint v;
-    v.coord = CoordFrame::stationary(kCoord);
-    v.tool = kTool;
-    v.pos = kCoord.inverse() * flangeFrame(puma(), q) * kTool;  // T_{0,m} = COORD·POS·TOOL⁻¹
-    v.label = "G" + std::to_string(i++);
-    vias.push_back(v);
-  }
-  return vias;
-}
-
-double frameDiff(const Frame& a, const Frame& b) { return (a.matrix() - b.matrix()).norm(); }
-
-struct Config {
-  OrientationMode mode;
-  BlendKind kind;
-};
-
-std::vector<Config> allConfigs() {
-  std::vector<Config> c;
-  for (OrientationMode m : {OrientationMode::EulerZYZ, OrientationMode::SingleAxis,
-                            OrientationMode::TwoAxis, OrientationMode::PaulDrive})
-    for (BlendKind k : {BlendKind::Parabolic, BlendKind::Quartic}) c.push_back({m, k});
-  c.push_back({OrientationMode::RotVecQuartic, BlendKind::Quartic});
-  return c;
-}
-
-CartesianPlannerOptions options(const Config& c) {
-  CartesianPlannerOptions o;
-  o.orientation = c.mode;
-  o.blend = c.kind;
-  o.limits = {0.4, 1.5, 1.0, 3.0};
-  o.dt = 0.01;
-  return o;
-}
-
-std::string name(const Config& c) { return std::string(toString(c.mode)) + "/" + toString(c.kind); }
+using namespace cartesian_test;
 
 }  // namespace
 

@@ -17,74 +17,24 @@
 #include "trajkit/planning/joint_planner.hpp"
 #include "trajkit/planning/sampling.hpp"
 
+#include "cartesian_fixtures.hpp"
+
 using namespace trajkit;
 
 namespace {
 
-const Robot& puma() {
-  static const Robot r = loadRobot("puma560");
-  return r;
-}
-
-VecX q6(double a, double b, double c, double d, double e, double f) {
-  VecX q(6);
-  q << a, b, c, d, e, f;
-  return q;
-}
-
-const VecX kStart = q6(0.2, -0.6, 0.3, 0.4, 0.8, -0.3);
-const std::vector<VecX> kGoals = {q6(0.5, -0.4, 0.1, 0.6, 1.0, 0.2), q6(0.0, -0.8, 0.45, 0.2, 0.6, -0.5),
-                                  q6(0.3, -0.5, 0.2, -0.2, 0.9, 0.4)};
-const Frame kCoord(rotZ(0.3), Vec3(0.1, 0.2, -0.05));  // a table frame in K0
-const Frame kTool(rotX(0.2), Vec3(0.0, 0.02, 0.1));     // TOOL = T_{m,E}
+using namespace cartesian_test;
 
 /// G0 (exact, T_min 3 s), G1, G2 (final, T_min 2.5 s): T_min far above the rule times and 2τ.
-std::vector<CartesianViaPoint> viaPoints() {
-  static const char* const kLabels[] = {"G0", "G1", "G2"};
-  std::vector<CartesianViaPoint> vias;
-  int i = 0;
-  for (const VecX& q : kGoals) {
-    CartesianViaPoint v;
-    v.coord = CoordFrame::stationary(kCoord);
-    v.tool = kTool;
-    v.pos = kCoord.inverse() * flangeFrame(puma(), q) * kTool;  // T_{0,m} = COORD·POS·TOOL⁻¹
-    v.label = kLabels[i++];
-    vias.push_back(v);
-  }
+std::vector<CartesianViaPoint> stopVias() {
+  std::vector<CartesianViaPoint> vias = viaPoints();
   vias[0].exact = true;
   vias[0].Tmin = 3.0;
   vias[2].Tmin = 2.5;
   return vias;
 }
 
-double frameDiff(const Frame& a, const Frame& b) { return (a.matrix() - b.matrix()).norm(); }
-
 double speed(const FrameRates& r) { return r.v.norm() + r.omega.norm(); }
-
-struct Config {
-  OrientationMode mode;
-  BlendKind kind;
-};
-
-std::vector<Config> allConfigs() {
-  std::vector<Config> c;
-  for (OrientationMode m : {OrientationMode::EulerZYZ, OrientationMode::SingleAxis,
-                            OrientationMode::TwoAxis, OrientationMode::PaulDrive})
-    for (BlendKind k : {BlendKind::Parabolic, BlendKind::Quartic}) c.push_back({m, k});
-  c.push_back({OrientationMode::RotVecQuartic, BlendKind::Quartic});
-  return c;
-}
-
-CartesianPlannerOptions options(const Config& c) {
-  CartesianPlannerOptions o;
-  o.orientation = c.mode;
-  o.blend = c.kind;
-  o.limits = {0.4, 1.5, 1.0, 3.0};
-  o.dt = 0.01;
-  return o;
-}
-
-std::string name(const Config& c) { return std::string(toString(c.mode)) + "/" + toString(c.kind); }
 
 }  // namespace
 
@@ -92,7 +42,7 @@ std::string name(const Config& c) { return std::string(toString(c.mode)) + "/" +
 // 1. The exact stop
 
 TEST(CartesianStop, StopCopyTakesTwoTauWhileTheArrivingSegmentKeepsTmin) {
-  const auto vias = viaPoints();
+  const auto vias = stopVias();
   for (const Config& c : allConfigs()) {
     const CartesianPlan plan = CartesianPlan::build(flangeFrame(puma(), kStart), vias, options(c));
     const double tau = plan.tau();
@@ -148,7 +98,7 @@ TEST(CartesianStop, StopCopyTakesTwoTauWhileTheArrivingSegmentKeepsTmin) {
 
 TEST(CartesianStop, PrescribedDurationBoundsTheArrivalNotTheStop) {
   // plan.cartesian maps `duration` onto Tmin; the stop after it is still 2τ
-  auto vias = viaPoints();
+  auto vias = stopVias();
   vias[0].Tmin = 0;
   const CartesianPlannerOptions o = options({OrientationMode::RotVecQuartic, BlendKind::Quartic});
   const CartesianPlan noTmin = CartesianPlan::build(flangeFrame(puma(), kStart), vias, o);
@@ -168,7 +118,7 @@ TEST(CartesianStop, PrescribedDurationBoundsTheArrivalNotTheStop) {
 }
 
 TEST(CartesianStop, SampledStopIsAtRestWithJointVelocityZero) {
-  const auto vias = viaPoints();
+  const auto vias = stopVias();
   CartesianPlannerOptions o = options({OrientationMode::RotVecQuartic, BlendKind::Quartic});
   o.sampling = SamplingMode::Book;  // samples exactly on the stop instants
   o.dt = 0.02;
@@ -207,7 +157,7 @@ TEST(CartesianStop, JointPlannerStopIsAlsoTwoTau) {
 
 TEST(CartesianStop, PursuitStopCopyTakesTwoTau) {
   // §4.5.1 pursuit (stationary goals): the stop copy's segment also lasts 2τ (to one tick)
-  auto vias = viaPoints();
+  auto vias = stopVias();
   CartesianPlannerOptions o = options({OrientationMode::SingleAxis, BlendKind::Parabolic});
   o.dt = 0.01;
   const CartesianTrajectory tr = pursueCartesian(puma(), kStart, vias, o, {});
@@ -233,7 +183,7 @@ TEST(CartesianStop, PursuitStopCopyTakesTwoTau) {
 // 2. Book sampling of the Cartesian output
 
 TEST(CartesianBookSampling, ContainsEverySwitchInstantAndStepsByDt) {
-  auto vias = viaPoints();
+  auto vias = stopVias();
   vias[1].Tmin = 1.5;
   for (const Config& c : {Config{OrientationMode::RotVecQuartic, BlendKind::Quartic},
                           Config{OrientationMode::PaulDrive, BlendKind::Parabolic}}) {
@@ -282,7 +232,7 @@ TEST(CartesianBookSampling, ContainsEverySwitchInstantAndStepsByDt) {
 }
 
 TEST(CartesianBookSampling, SameCurveAsFixedRateAtCommonInstants) {
-  auto vias = viaPoints();
+  auto vias = stopVias();
   // segment times 3, 2τ = 1, 2, 2.5, 1: every replanning instant is a multiple of Δt, so
   // all instants are common to both modes (equal up to the rounding of a + kΔt vs kΔt)
   vias[1].Tmin = 2.0;
@@ -318,7 +268,7 @@ TEST(CartesianBookSampling, SameCurveAsFixedRateAtCommonInstants) {
 TEST(CartesianBookSampling, OffGridSwitchesAddExactSamplesToTheFixedRateCurve) {
   // with the rule times (not multiples of Δt) Book adds the switch instants; at every Book
   // instant the pose is the continuous plan, which FixedRate samples at kΔt
-  const auto vias = viaPoints();
+  const auto vias = stopVias();
   CartesianPlannerOptions o = options({OrientationMode::SingleAxis, BlendKind::Quartic});
   o.tau = 0.4321;
   o.dt = 0.05;

@@ -15,20 +15,14 @@
 #include "trajkit/kinematics/forward.hpp"
 #include "trajkit/planning/conveyor_cartesian.hpp"
 
+#include "cartesian_fixtures.hpp"
+
 using namespace trajkit;
 
 namespace {
 
-const Robot& puma() {
-  static const Robot r = loadRobot("puma560");
-  return r;
-}
-
-VecX q6(double a, double b, double c, double d, double e, double f) {
-  VecX q(6);
-  q << a, b, c, d, e, f;
-  return q;
-}
+using cartesian_test::puma;
+using cartesian_test::q6;
 
 Frame randomFrame(std::mt19937& g) {
   std::uniform_real_distribution<double> u(-1, 1);

@@ -4,12 +4,17 @@
 // Before timing, the program checks that both libraries give the same frames and Jacobians
 // (and that both IK solvers reach their targets) and exits non-zero if they do not.
 //   bench_kinematics --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// Instruction counts (repeatable under load): `bench_kinematics --count-calls=N` runs N calls of
+// each kernel in its own non-inlined function (count*), for
+//   valgrind --tool=callgrind --toggle-collect='*count*' bench_kinematics --count-calls=10000
+// and callgrind_annotate --inclusive=yes (Ir per call = inclusive Ir of count<kernel> / N).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <string>
 #include <random>
 #include <vector>
 
@@ -110,6 +115,7 @@ bool checkAgreement() {
     KDL::Frame f;
     fk.JntToCart(s.kq[n], f);
     fk_diff = std::max(fk_diff, frameDifference(computeLinkFrames(s.robot, data, s.q[n]), f));
+    fk_diff = std::max(fk_diff, frameDifference(flangeFrame(s.robot, s.q[n]), f));
     jac.JntToJac(s.kq[n], kJ);
     computeJacobian(s.robot, data, s.q[n], JacobianFrame::Reference, J);
     for (int r = 0; r < 6; ++r)
@@ -147,7 +153,7 @@ void BM_FK_trajkit_workspace(benchmark::State& state) {
 }
 BENCHMARK(BM_FK_trajkit_workspace);
 
-void BM_FK_trajkit_flangeFrame(benchmark::State& state) {  // the generic, allocation-free chain product
+void BM_FK_trajkit_flangeFrame(benchmark::State& state) {  // T_{0,m} without a workspace, allocation-free
   Setup& s = setup();
   int n = 0;
   for (auto _ : state) {
@@ -156,6 +162,16 @@ void BM_FK_trajkit_flangeFrame(benchmark::State& state) {  // the generic, alloc
   }
 }
 BENCHMARK(BM_FK_trajkit_flangeFrame);
+
+void BM_FK_trajkit_forwardKinematics(benchmark::State& state) {  // T_{B,E}: base and tool frames included
+  Setup& s = setup();
+  int n = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(forwardKinematics(s.robot, s.q[n]));
+    n = (n + 1) % kSamples;
+  }
+}
+BENCHMARK(BM_FK_trajkit_forwardKinematics);
 
 void BM_FK_kdl(benchmark::State& state) {
   Setup& s = setup();
@@ -220,9 +236,75 @@ void BM_IK_kdl_lma(benchmark::State& state) {  // unit weights; eps = 1e-20 (‖
 }
 BENCHMARK(BM_IK_kdl_lma)->Arg(0)->Arg(1);
 
+// Fixed call counts for callgrind (see the header comment); each returns a checksum so that the
+// calls cannot be optimised away.
+[[gnu::noinline]] double countFkWorkspace(int calls) {
+  Setup& s = setup();
+  KinematicsData data(s.robot);
+  double sum = 0;
+  for (int n = 0; n < calls; ++n) sum += computeLinkFrames(s.robot, data, s.q[n % kSamples]).p[0];
+  return sum;
+}
+[[gnu::noinline]] double countFkFlangeFrame(int calls) {
+  Setup& s = setup();
+  double sum = 0;
+  for (int n = 0; n < calls; ++n) sum += flangeFrame(s.robot, s.q[n % kSamples]).p[0];
+  return sum;
+}
+[[gnu::noinline]] double countFkForwardKinematics(int calls) {
+  Setup& s = setup();
+  double sum = 0;
+  for (int n = 0; n < calls; ++n) sum += forwardKinematics(s.robot, s.q[n % kSamples]).p[0];
+  return sum;
+}
+[[gnu::noinline]] double countFkKdl(int calls) {
+  Setup& s = setup();
+  KDL::ChainFkSolverPos_recursive fk(s.chain);
+  KDL::Frame f;
+  double sum = 0;
+  for (int n = 0; n < calls; ++n) {
+    fk.JntToCart(s.kq[n % kSamples], f);
+    sum += f.p(0);
+  }
+  return sum;
+}
+[[gnu::noinline]] double countJacobianTrajkit(int calls) {
+  Setup& s = setup();
+  KinematicsData data(s.robot);
+  Mat6X J(6, s.robot.dof());
+  double sum = 0;
+  for (int n = 0; n < calls; ++n) {
+    computeJacobian(s.robot, data, s.q[n % kSamples], JacobianFrame::Reference, J);
+    sum += J(0, 0);
+  }
+  return sum;
+}
+[[gnu::noinline]] double countJacobianKdl(int calls) {
+  Setup& s = setup();
+  KDL::ChainJntToJacSolver jac(s.chain);
+  KDL::Jacobian J(s.robot.dof());
+  double sum = 0;
+  for (int n = 0; n < calls; ++n) {
+    jac.JntToJac(s.kq[n % kSamples], J);
+    sum += J(0, 0);
+  }
+  return sum;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  for (int k = 1; k < argc; ++k) {
+    const std::string arg = argv[k];
+    if (arg.rfind("--count-calls=", 0) == 0) {
+      const int calls = std::stoi(arg.substr(14));
+      setup();
+      const double sum = countFkWorkspace(calls) + countFkFlangeFrame(calls) + countFkForwardKinematics(calls) +
+                         countFkKdl(calls) + countJacobianTrajkit(calls) + countJacobianKdl(calls);
+      std::printf("ran %d calls of each kernel (checksum %.6f)\n", calls, sum);
+      return 0;
+    }
+  }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   if (!checkAgreement()) {

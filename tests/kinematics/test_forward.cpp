@@ -2,6 +2,8 @@
 // workspace path computeLinkFrames / computeForwardKinematics of jacobian.hpp.
 #include <gtest/gtest.h>
 
+#include <ceres/jet.h>
+
 #include "kin_test_robots.hpp"
 #include "trajkit/kinematics/forward.hpp"
 #include "trajkit/kinematics/jacobian.hpp"
@@ -93,6 +95,36 @@ TEST(Forward, WorkspacePathEqualsGenericChainOnAllRobots) {
       for (int i = 0; i <= r.dof(); ++i) EXPECT_LT(maxAbs(data.oMi[i].matrix(), frames[i].matrix()), 1e-14) << r.name;
       // Transformation graph (1.119): T_{0,m} = T_{B,0}⁻¹ T_{B,E} T_{m,E}⁻¹
       EXPECT_LT(maxAbs(toFlange(r, TBE).matrix(), frames.back().matrix()), 1e-14) << r.name;
+    }
+  }
+}
+
+// The templated chain on ceres::Jet: values equal the double results bit for bit (the constant
+// DH trig stays double) and the derivatives are the Jacobian: ∂p_{0,m}/∂q_i = ^0J_m linear rows,
+// ∂A_{0,m}/∂q_i = [ω_i]× A_{0,m} (2.30).
+TEST(Forward, JetDerivativesAreTheJacobian) {
+  using J = ceres::Jet<double, 8>;
+  std::mt19937 rng(43);
+  for (const Robot& r : testRobots()) {
+    if (r.dof() > 8) continue;
+    for (int trial = 0; trial < 5; ++trial) {
+      const VecX q = randomQ(r, rng);
+      VecXT<J> qj(r.dof());
+      for (int i = 0; i < r.dof(); ++i) qj[i] = J(q[i], i);
+      const FrameT<J> Tj = flangeFrame(r, qj);
+      const Frame T = flangeFrame(r, q);
+      const Mat6X Jac = jacobian(r, q, JacobianFrame::Reference);
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_EQ(Tj.p[c].a, T.p[c]) << r.name;
+        for (int k = 0; k < 3; ++k) EXPECT_EQ(Tj.R(c, k).a, T.R(c, k)) << r.name;
+      }
+      for (int i = 0; i < r.dof(); ++i) {
+        const Mat3 dR = skew(Vec3(Jac.col(i).tail<3>())) * T.R;
+        for (int c = 0; c < 3; ++c) {
+          EXPECT_NEAR(Tj.p[c].v[i], Jac(c, i), 1e-13) << r.name << " joint " << i;
+          for (int k = 0; k < 3; ++k) EXPECT_NEAR(Tj.R(c, k).v[i], dR(c, k), 1e-13) << r.name << " joint " << i;
+        }
+      }
     }
   }
 }

@@ -14,6 +14,7 @@
 #include <Eigen/Geometry>  // cross products
 
 #include "trajkit/core/frame.hpp"
+#include "trajkit/kinematics/dh_step.hpp"
 #include "trajkit/model/robot.hpp"
 
 namespace trajkit {
@@ -38,10 +39,11 @@ enum class JacobianFrame {
 template <class S>
 struct KinematicsDataT {
   /// cos/sin of the DH angles that are constant for a joint (α for θ/d/a joints, θ for d/a/α
-  /// joints), together with the angles they were computed from.
+  /// joints), together with the angles and joint type they were computed from.
   struct ConstantTrig {
     double theta = 0, alpha = 0;
-    double ct = 1, st = 0, ca = 1, sa = 0;
+    JointVariable variable = JointVariable::Theta;
+    detail::ConstantDHTrig k;
     bool valid = false;
   };
 

@@ -12,30 +12,12 @@ namespace detail {
 /// (Re)computes the cached cos/sin of the constant DH angles of a joint when they changed.
 template <class Trig>
 inline void refreshConstantTrig(const DHJoint& j, Trig& c) {
-  if (c.valid && c.theta == j.theta && c.alpha == j.alpha) return;
+  if (c.valid && c.theta == j.theta && c.alpha == j.alpha && c.variable == j.variable) return;
   c.theta = j.theta;
   c.alpha = j.alpha;
-  c.ct = std::cos(j.theta);
-  c.st = std::sin(j.theta);
-  c.ca = std::cos(j.alpha);
-  c.sa = std::sin(j.alpha);
+  c.variable = j.variable;
+  c.k = constantTrig(j);
   c.valid = true;
-}
-
-/// out = prev · T_{i−1,i} with T_{i−1,i} of (1.120) written column by column, so that only the
-/// 3×3 products that are not known zeros are formed:
-///   x_i = C_θ x + S_θ y,  y' = C_θ y − S_θ x,  y_i = C_α y' + S_α z,  z_i = C_α z − S_α y',
-///   p_i = p + a x_i + d z   (x, y, z, p: columns of prev).
-template <class S, class C>
-inline void composeDH(const FrameT<S>& prev, const C& ct, const C& st, const C& ca, const C& sa,
-                      const S& a, const S& d, FrameT<S>& out) {
-  const Vec3T<S> x = ct * prev.R.col(0) + st * prev.R.col(1);
-  const Vec3T<S> yp = ct * prev.R.col(1) - st * prev.R.col(0);
-  const Vec3T<S> z = prev.R.col(2);
-  out.R.col(0) = x;
-  out.R.col(1) = ca * yp + sa * z;
-  out.R.col(2) = ca * z - sa * yp;
-  out.p = prev.p + a * x + d * z;
 }
 
 }  // namespace detail
@@ -43,36 +25,18 @@ inline void composeDH(const FrameT<S>& prev, const C& ct, const C& st, const C& 
 template <class S>
 const FrameT<S>& computeLinkFrames(const Robot& robot, KinematicsDataT<S>& data,
                                    const JointRef<S>& q) {
-  using std::cos;
-  using std::sin;
   checkJointVector(robot, q.size());
   const int m = robot.dof();
   if (static_cast<int>(data.trig.size()) != m || static_cast<int>(data.oMi.size()) != m + 1) data.resize(m);
-  data.oMi[0] = FrameT<S>();
-  for (int i = 0; i < m; ++i) {
+  FrameT<S>* oMi = data.oMi.data();
+  oMi[0] = FrameT<S>();
+  for (int i = 0; i < m; ++i) {  // T_{0,i} = T_{0,i−1} · T_{i−1,i}(q_i)   (1.112), (1.120)
     const DHJoint& j = robot.joints[i];
     auto& c = data.trig[i];
     detail::refreshConstantTrig(j, c);
-    switch (j.variable) {
-      case JointVariable::Theta: {
-        const S th = S(j.theta) + q[i];
-        detail::composeDH(data.oMi[i], S(cos(th)), S(sin(th)), S(c.ca), S(c.sa), S(j.a), S(j.d), data.oMi[i + 1]);
-        break;
-      }
-      case JointVariable::D:
-        detail::composeDH(data.oMi[i], c.ct, c.st, c.ca, c.sa, S(j.a), S(j.d) + q[i], data.oMi[i + 1]);
-        break;
-      case JointVariable::A:
-        detail::composeDH(data.oMi[i], c.ct, c.st, c.ca, c.sa, S(j.a) + q[i], S(j.d), data.oMi[i + 1]);
-        break;
-      case JointVariable::Alpha: {
-        const S al = S(j.alpha) + q[i];
-        detail::composeDH(data.oMi[i], S(c.ct), S(c.st), S(cos(al)), S(sin(al)), S(j.a), S(j.d), data.oMi[i + 1]);
-        break;
-      }
-    }
+    detail::composeJoint(oMi[i], j, S(q[i]), c.k, oMi[i + 1]);
   }
-  return data.oMi[m];
+  return oMi[m];
 }
 
 template <class S>

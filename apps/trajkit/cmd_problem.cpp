@@ -1,4 +1,5 @@
 // solve, check, kinds: the problem-file commands.
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
 
@@ -42,8 +43,10 @@ void addProblemCommands(CLI::App& app) {
 
   CLI::App* kinds = app.add_subcommand("kinds", "List the problem kinds");
   kinds->callback([] {
+    std::size_t width = 0;  // the names' column, two spaces wider than the longest name
+    for (const io::ProblemKind& k : io::problemKinds()) width = std::max(width, k.name.size());
     for (const io::ProblemKind& k : io::problemKinds())
-      std::cout << std::left << std::setw(20) << k.name << k.summary << "\n";
+      std::cout << std::left << std::setw(static_cast<int>(width + 2)) << k.name << k.summary << "\n";
   });
 }
 

@@ -20,6 +20,7 @@ ProblemKind designObserverKind();
 ProblemKind designDecoupleKind();
 ProblemKind designPidKind();
 ProblemKind designRobotServoKind();
+ProblemKind designRobotTrackingKind();
 
 /// The registry, in listing order (problem_kinds.cpp).
 std::vector<ProblemKind> allProblemKinds();

@@ -18,6 +18,7 @@ std::vector<ProblemKind> allProblemKinds() {
       designDecoupleKind(),
       designPidKind(),
       designRobotServoKind(),
+      designRobotTrackingKind(),
   };
 }
 

@@ -70,6 +70,18 @@ void checkLimits(const CartesianLimits& l) {
 
 }  // namespace
 
+std::vector<GoalVisit> goalSequence(const std::vector<CartesianViaPoint>& vias, bool haveConveyor) {
+  std::vector<GoalVisit> sequence;
+  for (int i = 0; i < static_cast<int>(vias.size()); ++i) {
+    if (vias[i].coord.moving() && !haveConveyor)
+      throwBadInput("via point " + std::to_string(i) + " ('" + vias[i].label +
+                    "') rides on a conveyor, but no conveyor signal s(t) was given");
+    sequence.push_back({i, false, vias[i].Tmin});
+    if (vias[i].exact || i + 1 == static_cast<int>(vias.size())) sequence.push_back({i, true, 0.0});
+  }
+  return sequence;
+}
+
 CartesianPlan CartesianPlan::build(const Frame& T0mStart,
                                    const std::vector<CartesianViaPoint>& vias,
                                    const CartesianPlannerOptions& options,
@@ -87,42 +99,29 @@ CartesianPlan CartesianPlan::build(const Frame& T0mStart,
   if (!(plan.tau_ > 0)) throwBadInput("Cartesian planning: τ must be positive");
   const double tau = plan.tau_;
 
-  // The goal sequence: exact points and the final point are repeated (4.22), S3.2.
-  std::vector<std::pair<int, bool>> sequence;
-  for (int i = 0; i < static_cast<int>(vias.size()); ++i) {
-    if (vias[i].coord.moving() && !conveyor)
-      throwBadInput("via point " + std::to_string(i) + " ('" + vias[i].label +
-                    "') rides on a conveyor, but no conveyor signal s(t) was given");
-    sequence.emplace_back(i, false);
-    if (vias[i].exact || i + 1 == static_cast<int>(vias.size())) sequence.emplace_back(i, true);
-  }
 
   // The start is the virtual previous goal: COORD = I, POS = T_{0,m}(start), TOOL = I (S3.2).
   Goal prev{CoordFrame::stationary(Frame()), T0mStart, Frame()};
   Frame current = T0mStart;
   double tAbs = 0.0;
-  for (const auto& [index, duplicate] : sequence) {
-    const CartesianViaPoint& via = vias[index];
+  for (const GoalVisit& visit : goalSequence(vias, static_cast<bool>(conveyor))) {
+    const CartesianViaPoint& via = vias[visit.via];
     const double s = conveyor ? conveyor(tAbs).s : 0.0;  // s(−τ), measured at the switch
     const Frame coordC = via.coord.at(s);
     // S8.1: POS_{B′C} from the current commanded pose (= (4.71)), POS_{BC} (4.72) [E6], POS_{CC} (4.73)
     const Frame posBp = coordC.inverse() * current * via.tool;
     const Frame posB = reexpress(prev.coord.at(s), prev.pos, prev.tool, coordC, via.tool);
     const Frame& posC = via.pos;
-    // The stop copy of an exact / the final goal has C = B: T = max(0, 2τ) = 2τ (§S3.2 [DER]),
-    // as in the joint planner. The goal's T_min (S2.5) bounds the segment ARRIVING at the goal
-    // (the first copy), not the stop, which would otherwise wait T_min − τ at rest.
-    const double Tmin = duplicate ? 0.0 : via.Tmin;
     const double T = CartesianSegment::segmentTime(options.orientation, posBp, posB, posC,
-                                                   options.limits, tau, Tmin);
+                                                   options.limits, tau, visit.Tmin);
     PlannedSegment ps;
     ps.segment = CartesianSegment(options.orientation, kind, posBp, posB, posC, tau, T);
     ps.coord = via.coord;
     ps.tool = via.tool;
     ps.start = tAbs;
-    ps.via = index;
+    ps.via = visit.via;
     ps.label = via.label;
-    ps.duplicate = duplicate;
+    ps.duplicate = visit.stop;
     plan.segments_.push_back(ps);
     // the pose at the switch instant T − τ becomes the next B′
     current = plan.atSegment(static_cast<int>(plan.segments_.size()) - 1, T - tau).T0m;

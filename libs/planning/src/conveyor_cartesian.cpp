@@ -72,14 +72,7 @@ CartesianTrajectory pursueCartesian(const Robot& robot, const VecX& q_start,
                                                 BlendKind::Parabolic);
   const auto sAt = [&](double t) { return conveyor ? conveyor(t).s : 0.0; };
 
-  std::vector<std::pair<int, bool>> sequence;
-  for (int i = 0; i < static_cast<int>(vias.size()); ++i) {
-    if (vias[i].coord.moving() && !conveyor)
-      throwBadInput("via point " + std::to_string(i) + " ('" + vias[i].label +
-                    "') rides on a conveyor, but no conveyor signal s(t) was given");
-    sequence.emplace_back(i, false);
-    if (vias[i].exact || i + 1 == static_cast<int>(vias.size())) sequence.emplace_back(i, true);
-  }
+  const std::vector<GoalVisit> sequence = goalSequence(vias, static_cast<bool>(conveyor));
 
   const Frame start = flangeFrame(robot, q_start);
   GoalFn prevGoal = [start](double) { return start; };
@@ -90,13 +83,11 @@ CartesianTrajectory pursueCartesian(const Robot& robot, const VecX& q_start,
   Frame pose = start;
   double tAbs = 0.0;  // absolute time of the current segment's relative −τ
   for (std::size_t k = 0; k < sequence.size(); ++k) {
-    const CartesianViaPoint& via = vias[sequence[k].first];
+    const CartesianViaPoint& via = vias[sequence[k].via];
     const GoalFn goal = [&via](double s) { return via.T0m(s); };
     labels.push_back(via.label);
     const double s0 = sAt(tAbs);
-    // the stop copy (C = B) takes 2τ (§S3.2 [DER]); T_min is the arriving segment's bound
-    const double Tmin = sequence[k].second ? 0.0 : via.Tmin;
-    CartesianPursuit P(pose, prevGoal(s0), goal(s0), options.limits, tau, dt, Tmin);
+    CartesianPursuit P(pose, prevGoal(s0), goal(s0), options.limits, tau, dt, sequence[k].Tmin);
     const bool last = k + 1 == sequence.size();
     // switch at the first tick with t ≥ T − τ; the last segment runs to T and is then held
     const double tStop = last ? P.T() + options.hold_time : P.T() - tau;

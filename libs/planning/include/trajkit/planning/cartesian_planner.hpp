@@ -141,6 +141,17 @@ class CartesianSegment {
   OrientationSegment orientation_;
 };
 
+/// One visit of the goal sequence (4.22), S3.2: exact goals and the final goal are visited twice,
+/// the second time as the stop (C = B), whose segment takes 2τ (§S3.2 [DER]). A goal's T_min
+/// (S2.5) bounds the segment ARRIVING at it, so the stop carries Tmin = 0.
+struct GoalVisit {
+  int via = -1;       ///< index into the via-point list
+  bool stop = false;  ///< the repeated visit of an exact / the final goal
+  double Tmin = 0;    ///< lower bound of this visit's segment time
+};
+/// The sequence for `vias`. BadInput when a via point rides on a conveyor and `haveConveyor` is false.
+std::vector<GoalVisit> goalSequence(const std::vector<CartesianViaPoint>& vias, bool haveConveyor);
+
 /// A segment placed on the absolute time axis, with its goal's COORD and TOOL.
 struct PlannedSegment {
   CartesianSegment segment;

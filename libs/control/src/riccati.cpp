@@ -448,6 +448,24 @@ void requireSequence(const std::vector<Mat>& v, int steps, const char* name, boo
                   " matrices (one per step), got " + std::to_string(v.size()));
 }
 
+/// The checks shared by the time-varying problems: the sequences A, B, Q, R (and N) hold 1 or
+/// `steps` matrices, and the terminal weight is n×n. Returns n.
+Eigen::Index requireTimeVaryingProblem(const char* who, const std::vector<Mat>& A, const std::vector<Mat>& B,
+                                       const std::vector<Mat>& Q, const std::vector<Mat>& R,
+                                       const std::vector<Mat>& Ns, int steps, const Mat& terminal,
+                                       const char* terminalName) {
+  if (A.empty()) throwBadInput(std::string(who) + ": no A matrices");
+  requireSequence(A, steps, "A", false);
+  requireSequence(B, steps, "B", false);
+  requireSequence(Q, steps, "Q", false);
+  requireSequence(R, steps, "R", false);
+  requireSequence(Ns, steps, "N", true);
+  const Eigen::Index n = A[0].rows();
+  requireSquare(terminal, terminalName);
+  requireRows(terminal, n, terminalName, "n×n terminal weight");
+  return n;
+}
+
 /// Checks the sizes of the data of step k and returns N_k (zero when not given).
 Mat checkStep(const Mat& A, const Mat& B, const Mat& Q, const Mat& R, const std::vector<Mat>& Ns,
               int k, Eigen::Index n) {
@@ -471,15 +489,7 @@ FiniteHorizonLQ dlqrFinite(const std::vector<Mat>& A, const std::vector<Mat>& B,
                            const std::vector<Mat>& Q, const std::vector<Mat>& R, const Mat& QN,
                            int steps, const std::vector<Mat>& Ns, RiccatiUpdateForm form) {
   if (steps < 0) throwBadInput("dlqrFinite: steps must be ≥ 0, got " + std::to_string(steps));
-  if (A.empty()) throwBadInput("dlqrFinite: no A matrices");
-  requireSequence(A, steps, "A", false);
-  requireSequence(B, steps, "B", false);
-  requireSequence(Q, steps, "Q", false);
-  requireSequence(R, steps, "R", false);
-  requireSequence(Ns, steps, "N", true);
-  const Eigen::Index n = A[0].rows();
-  requireSquare(QN, "Q_N");
-  requireRows(QN, n, "Q_N", "n×n terminal weight");
+  const Eigen::Index n = requireTimeVaryingProblem("dlqrFinite", A, B, Q, R, Ns, steps, QN, "Q_N");
   FiniteHorizonLQ out;
   out.P.resize(size_t(steps) + 1);
   out.K.resize(size_t(steps));
@@ -512,15 +522,7 @@ RiccatiTrajectory riccatiODEBackward(const std::vector<Mat>& A, const std::vecto
                                      const std::vector<Mat>& Ns, double maxStep) {
   if (t.size() < 2) throwBadInput("riccatiODEBackward: need at least two time points");
   const int steps = int(t.size()) - 1;
-  if (A.empty()) throwBadInput("riccatiODEBackward: no A matrices");
-  requireSequence(A, steps, "A", false);
-  requireSequence(B, steps, "B", false);
-  requireSequence(Q, steps, "Q", false);
-  requireSequence(R, steps, "R", false);
-  requireSequence(Ns, steps, "N", true);
-  const Eigen::Index n = A[0].rows();
-  requireSquare(Qf, "Q_f");
-  requireRows(Qf, n, "Q_f", "n×n terminal weight");
+  const Eigen::Index n = requireTimeVaryingProblem("riccatiODEBackward", A, B, Q, R, Ns, steps, Qf, "Q_f");
   RiccatiTrajectory out;
   out.t = t;
   out.P.resize(t.size());

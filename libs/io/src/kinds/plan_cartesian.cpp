@@ -267,24 +267,27 @@ nlohmann::json jointLimitsJson(const Robot& robot, const Samples& smp) {
   return {{"qd", limitReport(qdReached, qdLim)}, {"qdd", limitReport(qddReached, qddLim)}, {"within_limits", within}};
 }
 
+nlohmann::json limitsJson(const CartesianLimits& l) {
+  return {{"v_max", l.v_max}, {"a_max", l.a_max}, {"w_max", l.w_max}, {"e_max", l.e_max}};
+}
+
 /// §4.5.1 with a moving conveyor: the commanded pose chases the moving goals sample by sample
 /// (pursueCartesian, corrected (4.67) [FIX-E2]); rates by differences of the samples. The final
 /// pose error tends to 0 with Δt (T-C8), it is not exact: it is reported.
 void solvePursuit(const CartesianSetup& setup, Output& out) {
   const Robot& robot = setup.robot;
+  const ConveyorSignal signal = signalOf(setup);
   CartesianTrajectory traj;
   try {
-    traj = pursueCartesian(robot, setup.q_start, setup.vias, setup.options, signalOf(setup));
+    traj = pursueCartesian(robot, setup.q_start, setup.vias, setup.options, signal);
   } catch (const Error& e) {
     rethrowAtGoal(setup, e);
   }
   const Samples smp = tabulate(setup, traj);
-  const ConveyorSignal signal = signalOf(setup);
   nlohmann::json& r = out.result();
   r["robot"] = robot.name;
   r["pursuit"] = true;
-  r["limits"] = {{"v_max", setup.options.limits.v_max}, {"a_max", setup.options.limits.a_max},
-                 {"w_max", setup.options.limits.w_max}, {"e_max", setup.options.limits.e_max}};
+  r["limits"] = limitsJson(setup.options.limits);
   r["tau"] = setup.options.tau ? *setup.options.tau
                                : tauCartesian(setup.options.limits.v_max, setup.options.limits.a_max,
                                               setup.options.limits.w_max, setup.options.limits.e_max, BlendKind::Parabolic);
@@ -322,21 +325,20 @@ ProblemKind planCartesianKind() {
       const Robot& robot = setup.robot;
       const CartesianPlan plan = buildPlan(setup);
       checkGoalsReachable(setup, plan);
+      const ConveyorSignal signal = signalOf(setup);
       CartesianTrajectory traj;
       try {
-        traj = planCartesian(robot, setup.q_start, setup.vias, setup.options, signalOf(setup));
+        traj = planCartesian(robot, setup.q_start, setup.vias, setup.options, signal);
       } catch (const Error& e) {
         rethrowAtGoal(setup, e);
       }
       const Samples smp = tabulate(setup, traj);
-      const ConveyorSignal signal = signalOf(setup);
 
       nlohmann::json& r = out.result();
       r["robot"] = robot.name;
       r["blend"] = toString(setup.options.orientation == OrientationMode::RotVecQuartic ? BlendKind::Quartic : setup.options.blend);
       r["orientation"] = toString(setup.options.orientation);
-      r["limits"] = {{"v_max", setup.options.limits.v_max}, {"a_max", setup.options.limits.a_max},
-                     {"w_max", setup.options.limits.w_max}, {"e_max", setup.options.limits.e_max}};
+      r["limits"] = limitsJson(setup.options.limits);
       r["tau"] = plan.tau();
       r["duration"] = plan.duration();
       r["sampling"] = toJson(setup.sampling);

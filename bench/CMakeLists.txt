@@ -8,11 +8,11 @@ if(TARGET trajkit_io_model)
 endif()
 target_link_libraries(trajkit_bench_deps INTERFACE trajkit_kdl benchmark::benchmark)
 
-# bench_<module>.cpp is built when <module> is.
+# bench_<module>.cpp and bench_<module>_<topic>.cpp are built when <module> is.
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
 foreach(src IN LISTS bench_sources)
   get_filename_component(name ${src} NAME_WE)
-  string(REGEX REPLACE "^bench_" "" module ${name})
+  string(REGEX REPLACE "^bench_([a-z]+).*$" "\\1" module ${name})
   if(module IN_LIST TRAJKIT_ENABLED_MODULES)
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE trajkit_bench_deps)

@@ -1,0 +1,2 @@
+file(GLOB optimize_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+trajkit_add_test(optimize_tests SOURCES ${optimize_test_sources} LIBS trajkit::optimize trajkit::io_model LABELS optimize)

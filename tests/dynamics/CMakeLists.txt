@@ -14,3 +14,8 @@ if(TARGET trajkit_io_model)
     LIBS trajkit::dynamics trajkit::io_model
     LABELS dynamics)
 endif()
+# The general joint form (origin + axis) against DH rows, through kinematics and dynamics.
+trajkit_add_test(test_dynamics_general_joints
+  SOURCES test_general_joints.cpp
+  LIBS trajkit::dynamics
+  LABELS dynamics)

@@ -129,8 +129,8 @@ double offsetOf(const DHJoint& j) {
     case JointVariable::D: return j.d;
     case JointVariable::A: return j.a;
     case JointVariable::Alpha: return j.alpha;
+    default: return 0;  // general form: no offset (the families require DH rows)
   }
-  return 0;
 }
 
 std::string branchString(std::initializer_list<std::pair<const char*, int>> indicators) {

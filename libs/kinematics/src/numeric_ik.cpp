@@ -193,6 +193,11 @@ double maximalReach(const Robot& robot) {
       d = std::max(std::abs(j.d + j.limits.q_min), std::abs(j.d + j.limits.q_max));
     if (j.variable == JointVariable::A)
       a = std::max(std::abs(j.a + j.limits.q_min), std::abs(j.a + j.limits.q_max));
+    if (j.general()) {  // ‖origin‖, plus the stroke of a prismatic joint
+      reach += j.origin.p.norm();
+      if (j.variable == JointVariable::Prismatic) reach += std::max(std::abs(j.limits.q_min), std::abs(j.limits.q_max));
+      continue;
+    }
     reach += std::hypot(a, d);  // ‖(a C_θ, a S_θ, d)‖ of (1.120)
   }
   return reach;  // +∞ when a prismatic joint is unlimited

@@ -96,6 +96,7 @@ Vec3 wristCentre(const Robot& robot, const std::vector<Frame>& T, const Velocity
     switch (robot.joints[i].variable) {
       case JointVariable::Theta: ax[k] = {T[i].R.col(2), T[i].p}; break;
       case JointVariable::Alpha: ax[k] = {T[i + 1].R.col(0), T[i + 1].p}; break;
+      case JointVariable::Revolute: ax[k] = {T[i + 1].R * robot.joints[i].axis, T[i + 1].p}; break;
       default:
         why = "joint " + std::to_string(i + 1) + " is prismatic (the last three joints must be revolute)";
         return Vec3::Zero();

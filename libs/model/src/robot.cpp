@@ -31,6 +31,12 @@ void validate(const Robot& robot) {
     const DHJoint& j = robot.joints[i];
     if (!std::isfinite(j.theta) || !std::isfinite(j.d) || !std::isfinite(j.a) || !std::isfinite(j.alpha))
       throwBadInput("DH parameters must be finite numbers", {"", 0, 0, jointKey(i, "dh")});
+    if (j.general()) {
+      if (!finite(j.origin.p)) throwBadInput("expected a finite joint origin", {"", 0, 0, jointKey(i, "origin")});
+      checkRotation(j.origin.R, jointKey(i, "origin"));
+      if (!finite(j.axis) || std::abs(j.axis.norm() - 1.0) > 1e-9)
+        throwBadInput("expected a unit joint axis", {"", 0, 0, jointKey(i, "axis")});
+    }
     const JointLimits& l = j.limits;
     if (std::isnan(l.q_min) || std::isnan(l.q_max) || !(l.q_min < l.q_max))
       throwBadInput("expected limits q_min < q_max", {"", 0, 0, jointKey(i, "limits.q")});

@@ -18,7 +18,13 @@ struct JointConstants {
   // the cache key: the DH row as last seen
   double key_theta = 0, key_d = 0, key_a = 0, key_alpha = 0;
   JointVariable key_variable = JointVariable::Theta;
+  Frame key_origin;                  ///< general form: origin and axis as last seen
+  Vec3 key_axis = Vec3::UnitZ();
   bool valid = false;
+  // General form: A_{i−1,i}(q) = R0 + sin q · R0[u×] + (1 − cos q) · R0[u×]² for a revolute
+  // joint (Rodrigues (1.33) premultiplied by the origin's rotation R0), R0 for a prismatic one.
+  Mat3 R0 = Mat3::Identity(), R0u = Mat3::Zero(), R0uu = Mat3::Zero();
+  Vec3 ps0 = Vec3::Zero();  ///< R0ᵀ p0: the origin's offset in the joint frame
   // cos/sin of the constant angles (θ for x-type joints, α for z-type joints)
   double ct = 1, st = 0, ca = 1, sa = 0;
   // Unit twist of the joint in K_i (constant in K_i for every joint type):

@@ -73,6 +73,7 @@ struct ConstantDHTrig {
 
 inline ConstantDHTrig constantTrig(const DHJoint& j) {
   ConstantDHTrig k;
+  if (j.general()) return k;  // no DH angles
   if (j.variable != JointVariable::Theta) k.theta = constantSinCos(j.theta);
   if (j.variable != JointVariable::Alpha) k.alpha = constantSinCos(j.alpha);
   return k;
@@ -121,6 +122,10 @@ template <class S>
       composeDH(prev, k.theta.c, k.theta.s, ca, sa, j.a, j.d, out);
       return;
     }
+    case JointVariable::Revolute:  // general form: prev · origin · Rot(axis, q)
+    case JointVariable::Prismatic:  // general form: prev · origin · Trans(axis q)
+      out = prev * dhTransform(j, q);
+      return;
   }
 }
 

@@ -105,6 +105,14 @@ void computeJacobian(const Robot& robot, KinematicsDataT<S>& data, const JointRe
         J.col(i) << u.cross(pm - data.oMi[i + 1].p), u;
         break;
       }
+      case JointVariable::Revolute: {  // general form: axis fixed in K_i through O_i
+        const Vec3T<S> u = data.oMi[i + 1].R * robot.joints[i].axis.template cast<S>();
+        J.col(i) << u.cross(pm - data.oMi[i + 1].p), u;
+        break;
+      }
+      case JointVariable::Prismatic:
+        J.col(i) << data.oMi[i + 1].R * robot.joints[i].axis.template cast<S>(), Vec3T<S>::Zero();
+        break;
     }
   }
   changeJacobianFrame(robot, T0m, frame, J);

@@ -32,6 +32,8 @@ JointAxisT<S> jointAxis(const DHJoint& joint, const FrameT<S>& T_prev_i) {
     case JointVariable::D: return {Vec3T<S>::UnitZ(), Vec3T<S>::Zero(), false};
     case JointVariable::A: return {T_prev_i.R.col(0), Vec3T<S>::Zero(), false};
     case JointVariable::Alpha: return {T_prev_i.R.col(0), T_prev_i.p, true};
+    case JointVariable::Revolute: return {T_prev_i.R * joint.axis.template cast<S>(), T_prev_i.p, true};
+    case JointVariable::Prismatic: return {T_prev_i.R * joint.axis.template cast<S>(), Vec3T<S>::Zero(), false};
   }
   return {Vec3T<S>::UnitZ(), Vec3T<S>::Zero(), true};
 }

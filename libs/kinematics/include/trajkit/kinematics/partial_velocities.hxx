@@ -38,12 +38,21 @@ template <class S>
 Mat4T<S> dhTransformDerivative(const DHJoint& joint, const S& q) {
   using std::cos;
   using std::sin;
+  if (joint.general()) {  // T = origin · M(q): ∂T/∂q = T · [u×] (revolute), [0, A_o u; 0, 0] (prismatic)
+    Mat4T<S> D = Mat4T<S>::Zero();
+    const FrameT<S> T = dhTransform(joint, q);
+    const Vec3T<S> u = joint.axis.template cast<S>();
+    if (joint.variable == JointVariable::Revolute) D.template topLeftCorner<3, 3>() = T.R * skew(u);
+    else D.template topRightCorner<3, 1>() = joint.origin.R.template cast<S>() * u;
+    return D;
+  }
   S theta(joint.theta), d(joint.d), a(joint.a), alpha(joint.alpha);
   switch (joint.variable) {
     case JointVariable::Theta: theta += q; break;
     case JointVariable::D: d += q; break;
     case JointVariable::A: a += q; break;
     case JointVariable::Alpha: alpha += q; break;
+    default: break;
   }
   const S ct = cos(theta), st = sin(theta), ca = cos(alpha), sa = sin(alpha);
   const S z(0);
@@ -66,6 +75,7 @@ Mat4T<S> dhTransformDerivative(const DHJoint& joint, const S& q) {
           z, ca, -sa, z,            //
           z, z, z, z;
       break;
+    default: break;
   }
   return D;
 }

@@ -16,7 +16,10 @@ namespace trajkit {
 /// Which DH parameter of a row is the joint variable q (spec/10 §3.3–§3.4).
 /// Theta and Alpha are revolute (κ = 1), D and A prismatic (κ = 0). A and Alpha are the
 /// book's special joints along x (IBM RS-7565 q1 = a1, RPY wrist q6 = α6).
-enum class JointVariable { Theta, D, A, Alpha };
+/// Revolute and Prismatic are the general joint form (URDF, KDL, Pinocchio): the DH entries
+/// are unused and T_{i−1,i}(q) = origin · Rot(axis, q) or origin · Trans(axis·q), so the
+/// joint axis passes through O_i and is fixed in K_i (see DHJoint::origin).
+enum class JointVariable { Theta, D, A, Alpha, Revolute, Prismatic };
 
 struct JointLimits {
   static constexpr double inf = std::numeric_limits<double>::infinity();
@@ -28,12 +31,22 @@ struct JointLimits {
 
 /// One row of the DH table: T_{i−1,i} = Rot(z,θ)·Trans(z,d)·Trans(x,a)·Rot(x,α)   (1.120)
 /// The entry named by `variable` is the joint's offset: that parameter equals offset + q.
+/// A joint of the general form (variable Revolute or Prismatic) uses `origin` and `axis`
+/// instead of the DH entries.
 struct DHJoint {
   double theta = 0, d = 0, a = 0, alpha = 0;
   JointVariable variable = JointVariable::Theta;
   JointLimits limits;
+  /// General form only: the joint frame at q = 0 in the parent's frame, T_{i−1,i}(0) = origin.
+  Frame origin;
+  /// General form only: unit joint axis in K_i (= in the origin frame; the motion does not move it).
+  Vec3 axis = Vec3::UnitZ();
 
-  bool revolute() const { return variable == JointVariable::Theta || variable == JointVariable::Alpha; }
+  bool revolute() const {
+    return variable == JointVariable::Theta || variable == JointVariable::Alpha || variable == JointVariable::Revolute;
+  }
+  /// The joint is of the general form (origin + axis), not a DH row.
+  bool general() const { return variable == JointVariable::Revolute || variable == JointVariable::Prismatic; }
 };
 
 /// Inertial parameters of link i, in frame K_i.
@@ -84,17 +97,23 @@ struct Robot {
   int dof() const { return static_cast<int>(joints.size()); }
 };
 
-/// T_{i−1,i}(q) for one DH row   (1.120)
+/// T_{i−1,i}(q) for one joint: the DH row's (1.120), or origin · Rot(axis, q) (Rodrigues (1.33))
+/// and origin · Trans(axis·q) for the general form.
 template <class S>
 FrameT<S> dhTransform(const DHJoint& j, const S& q) {
   using std::cos;
   using std::sin;
+  if (j.variable == JointVariable::Revolute)
+    return FrameT<S>(j.origin.R.cast<S>() * rotAxis(Vec3T<S>(j.axis.cast<S>()), q), j.origin.p.cast<S>());
+  if (j.variable == JointVariable::Prismatic)
+    return FrameT<S>(j.origin.R.cast<S>(), j.origin.p.cast<S>() + (j.origin.R * j.axis).cast<S>() * q);
   S theta(j.theta), d(j.d), a(j.a), alpha(j.alpha);
   switch (j.variable) {
     case JointVariable::Theta: theta += q; break;
     case JointVariable::D: d += q; break;
     case JointVariable::A: a += q; break;
     case JointVariable::Alpha: alpha += q; break;
+    default: break;  // general form: handled above
   }
   const S ct = cos(theta), st = sin(theta), ca = cos(alpha), sa = sin(alpha);
   FrameT<S> t;

@@ -19,9 +19,11 @@ inline void refreshJointConstants(const Robot& robot, std::vector<JointConstants
     const DHJoint& j = robot.joints[i];
     JointConstants& c = jc[i];
     if (c.valid && c.key_theta == j.theta && c.key_d == j.d && c.key_a == j.a && c.key_alpha == j.alpha &&
-        c.key_variable == j.variable)
+        c.key_variable == j.variable && (!j.general() || (c.key_origin.R == j.origin.R &&
+                                                          c.key_origin.p == j.origin.p && c.key_axis == j.axis)))
       continue;
     c.key_theta = j.theta; c.key_d = j.d; c.key_a = j.a; c.key_alpha = j.alpha; c.key_variable = j.variable;
+    c.key_origin = j.origin; c.key_axis = j.axis;
     c.ct = std::cos(j.theta); c.st = std::sin(j.theta);
     c.ca = std::cos(j.alpha); c.sa = std::sin(j.alpha);
     switch (j.variable) {
@@ -37,7 +39,17 @@ inline void refreshJointConstants(const Robot& robot, std::vector<JointConstants
       case JointVariable::A:      // translation along x_i
         c.t.setZero(); c.d = Vec3::UnitX(); c.axis = c.d; c.kappa = 0;
         break;
+      case JointVariable::Revolute:   // general form: axis u fixed in K_i through O_i, so d = 0
+        c.t = j.axis; c.d.setZero(); c.axis = c.t; c.kappa = 1;
+        break;
+      case JointVariable::Prismatic:  // general form: translation along u, fixed in K_i
+        c.t.setZero(); c.d = j.axis; c.axis = c.d; c.kappa = 0;
+        break;
     }
+    c.R0 = j.origin.R;
+    c.R0u = j.origin.R * skew(j.axis);
+    c.R0uu = c.R0u * skew(j.axis);
+    c.ps0 = j.origin.R.transpose() * j.origin.p;
     c.valid = true;
   }
 }
@@ -48,12 +60,24 @@ inline void localTransform(const DHJoint& j, const JointConstants& c, const S& q
                            Vec3T<S>& ps) {
   using std::cos;
   using std::sin;
+  if (j.variable == JointVariable::Revolute) {  // A = R0 Rot(u, q), p* = Aᵀ p0   (1.33)
+    const S s = sin(q), vc = S(1) - cos(q);
+    R = c.R0.template cast<S>() + s * c.R0u.template cast<S>() + vc * c.R0uu.template cast<S>();
+    ps = R.transpose() * j.origin.p.template cast<S>();
+    return;
+  }
+  if (j.variable == JointVariable::Prismatic) {  // A = R0, p* = R0ᵀ p0 + u q
+    R = c.R0.template cast<S>();
+    ps = c.ps0.template cast<S>() + j.axis.template cast<S>() * q;
+    return;
+  }
   S ct(c.ct), st(c.st), ca(c.ca), sa(c.sa), d(j.d), a(j.a);
   switch (j.variable) {
     case JointVariable::Theta: ct = cos(q + j.theta); st = sin(q + j.theta); break;
     case JointVariable::D: d = d + q; break;
     case JointVariable::A: a = a + q; break;
     case JointVariable::Alpha: ca = cos(q + j.alpha); sa = sin(q + j.alpha); break;
+    default: break;
   }
   R << ct, -st * ca, st * sa, st, ct * ca, -ct * sa, S(0), sa, ca;
   ps << a, d * sa, d * ca;

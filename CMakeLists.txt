@@ -36,6 +36,8 @@ if(TARGET trajkit_io)
   add_subdirectory(apps/trajkit)
 endif()
 
+include(TrajkitInstall)  # cmake --install: libraries, headers, trajkit, trajkitConfig.cmake
+
 if(BUILD_TESTING)
   enable_testing()
   add_subdirectory(tests)

@@ -15,16 +15,18 @@ configure_file(${CMAKE_CURRENT_SOURCE_DIR}/src/model/catalogue_data.cpp.in
                ${CMAKE_CURRENT_BINARY_DIR}/catalogue_data.cpp @ONLY)
 
 add_library(trajkit_io_model STATIC
-  src/model/yaml_value.cpp src/model/robot_file.cpp ${CMAKE_CURRENT_BINARY_DIR}/catalogue_data.cpp)
+  src/model/yaml_value.cpp src/model/robot_file.cpp ${CMAKE_CURRENT_BINARY_DIR}/catalogue_data.cpp
+  src/urdf/urdf_import.cpp src/urdf/urdf_export.cpp)
 add_library(trajkit::io_model ALIAS trajkit_io_model)
-target_include_directories(trajkit_io_model PUBLIC include PRIVATE src/model)
-target_link_libraries(trajkit_io_model PUBLIC trajkit::model yaml-cpp)
+target_include_directories(trajkit_io_model PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> PRIVATE src/model)
+target_link_libraries(trajkit_io_model PUBLIC trajkit::model yaml-cpp PRIVATE trajkit_urdfdom)
 target_compile_options(trajkit_io_model PRIVATE -Wall -Wextra)
+trajkit_install_library(trajkit_io_model io_model ${CMAKE_CURRENT_SOURCE_DIR}/include)
 
 file(GLOB io_sources CONFIGURE_DEPENDS src/*.cpp src/kinds/*.cpp)
 add_library(trajkit_io STATIC ${io_sources})
 add_library(trajkit::io ALIAS trajkit_io)
-target_include_directories(trajkit_io PUBLIC include PRIVATE src)
+target_include_directories(trajkit_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> PRIVATE src)
 set(io_deps trajkit::io_model nlohmann_json::nlohmann_json)
 foreach(module IN ITEMS kinematics dynamics planning control sim optimize collision identify underactuated)
   if(TARGET trajkit_${module})
@@ -33,3 +35,4 @@ foreach(module IN ITEMS kinematics dynamics planning control sim optimize collis
 endforeach()
 target_link_libraries(trajkit_io PUBLIC ${io_deps})
 target_compile_options(trajkit_io PRIVATE -Wall -Wextra)
+trajkit_install_library(trajkit_io io)  # (headers installed with io_model: one include directory)

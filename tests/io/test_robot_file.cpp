@@ -88,7 +88,7 @@ TEST(RobotFile, InlineChainWithBaseAndTool) {
 
 TEST(RobotFile, ExactErrorMessages) {
   EXPECT_EQ(badInputMessage("name: r\njoints:\n  - dh: {theta: 0}\n    colour: red\n"),
-            "bad.yaml:4:5: key 'joints[0].colour': unknown key 'colour' (expected one of: dh, variable, limits, link, actuator)");
+            "bad.yaml:4:5: key 'joints[0].colour': unknown key 'colour' (expected one of: dh, variable, origin, axis, type, limits, link, actuator)");
   EXPECT_EQ(badInputMessage("joints:\n  - dh: {theta: 0}\n    link: {mass: -1}\n"),
             "bad.yaml:3:18: key 'joints[0].link.mass': expected a non-negative mass in kg, got -1");
   EXPECT_EQ(badInputMessage("joints:\n  - dh: {theta: 0}\n    link: {mass: 1, inertia: [[1, 2, 0], [2, 1, 0], [0, 0, 1]]}\n"),
@@ -107,6 +107,30 @@ TEST(RobotFile, ExactErrorMessages) {
   EXPECT_EQ(badInputMessage("joints:\n  - dh: {theta: 0}\nbase: {R: [[1, 0, 0], [0, 1, 0], [0, 0.5, 1]]}\n"),
             "bad.yaml:3:11: key 'base.R': rotation is not orthonormal with determinant +1 (|RᵀR − I| = 0.750000, det = 1.000000)");
   EXPECT_EQ(badInputMessage("joints: []\n"), "bad.yaml:1:9: key 'joints': expected a list of at least 1 entries, got 0");
+}
+
+TEST(RobotFile, GeneralJointForm) {
+  const Robot r = parseRobot(
+      "name: g\njoints:\n"
+      "  - {origin: {p: [0, 0, 0.3], R: {rpy: [0.5, 0, 0]}}, axis: [0, 0, 2], type: revolute, limits: {q: [-1, 1]}}\n"
+      "  - {origin: {p: [0.4, 0, 0]}, axis: [1, 0, 0], type: prismatic}\n"
+      "  - {dh: {theta: 0, d: 0, a: 0.1, alpha: 0}}\n",
+      "g.yaml");
+  ASSERT_EQ(r.dof(), 3);
+  EXPECT_EQ(r.joints[0].variable, JointVariable::Revolute);
+  EXPECT_EQ(r.joints[0].axis, Vec3(0, 0, 1));  // normalised
+  EXPECT_DOUBLE_EQ(r.joints[0].origin.p.z(), 0.3);
+  EXPECT_NEAR(r.joints[0].origin.R(1, 0), std::sin(0.5), 1e-15);
+  EXPECT_EQ(r.joints[0].limits.q_max, 1.0);
+  EXPECT_EQ(r.joints[1].variable, JointVariable::Prismatic);
+  EXPECT_FALSE(r.joints[1].revolute());
+  EXPECT_EQ(r.joints[2].variable, JointVariable::Theta);
+  EXPECT_EQ(badInputMessage("joints:\n  - {origin: identity, axis: [0, 0, 1]}\n"),
+            "bad.yaml:2:5: key 'joints[0].type': missing key 'type' (expected the joint type: revolute or prismatic)");
+  EXPECT_EQ(badInputMessage("joints:\n  - {type: revolute, axis: [0, 0, 0]}\n"),
+            "bad.yaml:2:28: key 'joints[0].axis': expected a non-zero joint axis");
+  EXPECT_EQ(badInputMessage("joints:\n  - {type: revolute, dh: {theta: 0}}\n"),
+            "bad.yaml:2:5: key 'joints[0]': expected either a DH row (dh, variable) or the general form (origin, axis, type), not both");
 }
 
 }  // namespace

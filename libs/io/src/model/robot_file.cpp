@@ -1,11 +1,13 @@
 #include "trajkit/io/robot_file.hpp"
 
 #include <filesystem>
+#include <iostream>
 
 #include <Eigen/Eigenvalues>
 
 #include "catalogue_data.hpp"
 #include "trajkit/core/error.hpp"
+#include "trajkit/io/urdf.hpp"
 #include "trajkit/io/yaml_value.hpp"
 
 namespace trajkit {
@@ -102,20 +104,39 @@ Actuator parseActuator(const io::Value& v) {
   return a;
 }
 
-void parseJoint(const io::Value& v, Robot& robot) {
-  v.allowKeys({"dh", "variable", "limits", "link", "actuator"});
-  DHJoint j;
-  if (auto var = v.find("variable")) {
-    const std::string s = var->choice({"theta", "d", "a", "alpha"});
-    j.variable = s == "theta" ? JointVariable::Theta : s == "d" ? JointVariable::D
-               : s == "a"     ? JointVariable::A     : JointVariable::Alpha;
+/// The general joint form: {origin: FRAME, axis: [x, y, z], type: revolute | prismatic}, the
+/// joint frame at q = 0 in the parent's frame and the joint axis in it (URDF's joint element).
+void parseGeneralJoint(const io::Value& v, DHJoint& j) {
+  if (v.has("dh") || v.has("variable"))
+    v.fail("expected either a DH row (dh, variable) or the general form (origin, axis, type), not both");
+  const std::string type = v.at("type", "the joint type: revolute or prismatic").choice({"revolute", "prismatic"});
+  j.variable = type == "revolute" ? JointVariable::Revolute : JointVariable::Prismatic;
+  if (auto o = v.find("origin")) j.origin = o->frame();
+  if (auto a = v.find("axis")) {
+    const Vec3 u = a->vector(3);
+    if (!(u.norm() > 1e-9)) a->fail("expected a non-zero joint axis");
+    j.axis = u.normalized();
   }
-  const io::Value dh = v.at("dh", "the DH row {theta, d, a, alpha} (book convention (1.120))");
-  dh.allowKeys({"theta", "d", "a", "alpha"});
-  if (auto x = dh.find("theta")) j.theta = x->angle();
-  if (auto x = dh.find("d")) j.d = x->number();
-  if (auto x = dh.find("a")) j.a = x->number();
-  if (auto x = dh.find("alpha")) j.alpha = x->angle();
+}
+
+void parseJoint(const io::Value& v, Robot& robot) {
+  v.allowKeys({"dh", "variable", "origin", "axis", "type", "limits", "link", "actuator"});
+  DHJoint j;
+  if (v.has("origin") || v.has("axis") || v.has("type")) {
+    parseGeneralJoint(v, j);
+  } else {
+    if (auto var = v.find("variable")) {
+      const std::string s = var->choice({"theta", "d", "a", "alpha"});
+      j.variable = s == "theta" ? JointVariable::Theta : s == "d" ? JointVariable::D
+                 : s == "a"     ? JointVariable::A     : JointVariable::Alpha;
+    }
+    const io::Value dh = v.at("dh", "the DH row {theta, d, a, alpha} (book convention (1.120))");
+    dh.allowKeys({"theta", "d", "a", "alpha"});
+    if (auto x = dh.find("theta")) j.theta = x->angle();
+    if (auto x = dh.find("d")) j.d = x->number();
+    if (auto x = dh.find("a")) j.a = x->number();
+    if (auto x = dh.find("alpha")) j.alpha = x->angle();
+  }
   if (auto l = v.find("limits")) j.limits = parseLimits(*l, j.revolute());
   robot.joints.push_back(j);
   robot.links.push_back(v.has("link") ? parseLink(v.at("link", "")) : LinkInertia{});
@@ -167,6 +188,15 @@ Robot parseRobot(const std::string& yamlText, const std::string& file) {
   return parseRobot(io::Value::parse(yamlText, file));
 }
 
+bool isUrdfPath(const std::string& path) { return std::filesystem::path(path).extension() == ".urdf"; }
+
+Robot loadUrdfRobot(const std::string& path, const UrdfChainOptions& chain) {
+  UrdfWarnings warnings;
+  Robot r = importUrdf(path, chain, &warnings);
+  for (const std::string& w : warnings) std::cerr << "warning: " << path << ": " << w << "\n";
+  return r;
+}
+
 Robot loadRobot(const std::string& nameOrPath) {
   if (const std::size_t plus = nameOrPath.find('+'); plus != std::string::npos && !std::filesystem::exists(nameOrPath)) {
     Robot first = loadRobot(nameOrPath.substr(0, plus));
@@ -175,6 +205,7 @@ Robot loadRobot(const std::string& nameOrPath) {
   }
   for (const io::CatalogueFile& f : io::catalogueFiles())
     if (nameOrPath == f.name) return parseRobot(f.text, "data/robots/" + f.name + ".yaml");
+  if (isUrdfPath(nameOrPath)) return loadUrdfRobot(nameOrPath, {});
   if (std::filesystem::exists(nameOrPath)) return parseRobot(io::Value::load(nameOrPath));
   std::string names;
   for (const io::CatalogueFile& f : io::catalogueFiles()) names += (names.empty() ? "" : ", ") + f.name;

@@ -16,9 +16,15 @@ struct CatalogueEntry {
   int dof = 0;
 };
 
-/// A catalogue name ("puma560"), a concatenation of names ("stanford_arm+euler_wrist") or the
-/// path of a robot file. Throws BadInput naming the file, line and key on any error.
+/// A catalogue name ("puma560"), a concatenation of names ("stanford_arm+euler_wrist"), the
+/// path of a robot file, or of a URDF file (.urdf: the chain from the root to the single leaf). Throws BadInput naming the file, line and key on any error.
 Robot loadRobot(const std::string& nameOrPath);
+
+/// The path names a URDF file (extension .urdf).
+bool isUrdfPath(const std::string& path);
+struct UrdfChainOptions;
+/// importUrdf (trajkit/io/urdf.hpp) with its warnings printed on stderr.
+Robot loadUrdfRobot(const std::string& path, const UrdfChainOptions& chain);
 
 /// Parses a robot from YAML text; `file` names it in error messages.
 Robot parseRobot(const std::string& yamlText, const std::string& file);

@@ -15,10 +15,10 @@ configure_file(${CMAKE_CURRENT_SOURCE_DIR}/src/model/catalogue_data.cpp.in
                ${CMAKE_CURRENT_BINARY_DIR}/catalogue_data.cpp @ONLY)
 
 add_library(trajkit_io_model STATIC
-  src/model/yaml_value.cpp src/model/robot_file.cpp ${CMAKE_CURRENT_BINARY_DIR}/catalogue_data.cpp)
+  src/model/yaml_value.cpp src/model/robot_file.cpp src/model/geometry_file.cpp ${CMAKE_CURRENT_BINARY_DIR}/catalogue_data.cpp)
 add_library(trajkit::io_model ALIAS trajkit_io_model)
 target_include_directories(trajkit_io_model PUBLIC include PRIVATE src/model)
-target_link_libraries(trajkit_io_model PUBLIC trajkit::model yaml-cpp)
+target_link_libraries(trajkit_io_model PUBLIC trajkit::model yaml-cpp PRIVATE assimp::assimp)
 target_compile_options(trajkit_io_model PRIVATE -Wall -Wextra)
 
 file(GLOB io_sources CONFIGURE_DEPENDS src/*.cpp src/kinds/*.cpp)

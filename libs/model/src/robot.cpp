@@ -66,6 +66,8 @@ void validate(const Robot& robot) {
                       a.Ke >= 0 && std::isfinite(a.L) && a.L >= 0))
       throwBadInput("expected a motor circuit with Kt > 0, R > 0, Ke >= 0 and L >= 0", {"", 0, 0, jointKey(i, "actuator.motor")});
   }
+  if (!robot.geometry.links.empty() && static_cast<int>(robot.geometry.links.size()) != n + 1)
+    throwBadInput("robot '" + robot.name + "': expected geometry for links 0.." + std::to_string(n));
   checkRotation(robot.base.R, "base frame");
   checkRotation(robot.tool.R, "tool frame");
   if (!finite(robot.base.p) || !finite(robot.tool.p) || !finite(robot.gravity))
@@ -82,6 +84,14 @@ Robot concatenate(const Robot& first, const Robot& second, const std::string& na
   r.links.insert(r.links.end(), second.links.begin(), second.links.end());
   r.actuators.insert(r.actuators.end(), second.actuators.begin(), second.actuators.end());
   r.tool = second.tool;
+  if (!first.geometry.empty() || !second.geometry.empty()) {
+    // Link 0 of `second` is the last link of `first`; its links 1.. follow.
+    r.geometry.links.assign(r.joints.size() + 1, {});
+    for (std::size_t i = 0; i < first.geometry.links.size(); ++i) r.geometry.links[i] = first.geometry.links[i];
+    const std::size_t offset = first.joints.size();
+    for (std::size_t i = 0; i < second.geometry.links.size(); ++i)
+      for (const ShapeSpec& s : second.geometry.links[i]) r.geometry.links[offset + i].push_back(s);
+  }
   return r;
 }
 

@@ -6,6 +6,7 @@
 
 #include "catalogue_data.hpp"
 #include "trajkit/core/error.hpp"
+#include "trajkit/io/geometry_file.hpp"
 #include "trajkit/io/yaml_value.hpp"
 
 namespace trajkit {
@@ -127,7 +128,7 @@ std::string stem(const std::string& path) { return std::filesystem::path(path).s
 }  // namespace
 
 Robot parseRobot(const io::Value& v) {
-  v.allowKeys({"name", "description", "chain", "joints", "base", "tool", "gravity", "ik_family"});
+  v.allowKeys({"name", "description", "chain", "joints", "base", "tool", "gravity", "ik_family", "geometry"});
   Robot robot;
   if (v.has("chain") == v.has("joints"))
     v.fail("expected exactly one of 'joints' (a list of DH rows) or 'chain' (a list of catalogue robots to concatenate)");
@@ -152,6 +153,11 @@ Robot parseRobot(const io::Value& v) {
   if (auto t = v.find("tool")) robot.tool = t->frame();
   if (auto g = v.find("gravity")) robot.gravity = g->vector(3);
   if (auto f = v.find("ik_family")) robot.ik_family = f->choice({"", "puma560", "puma_book", "elbow", "stanford", "scara"});
+  if (auto g = v.find("geometry")) {  // link collision shapes (spec/80 §S2.2)
+    g->allowKeys({"links"});
+    robot.geometry = io::parseRobotGeometry(g->at("links", "a list of {link: i, shapes: [...]}"), robot.dof(),
+                                            std::filesystem::path(v.file()).parent_path());
+  }
   try {
     validate(robot);
   } catch (const Error& e) {

@@ -10,6 +10,7 @@
 
 #include "trajkit/core/frame.hpp"
 #include "trajkit/core/types.hpp"
+#include "trajkit/model/geometry.hpp"
 
 namespace trajkit {
 
@@ -80,6 +81,8 @@ struct Robot {
   /// Family of the closed-form inverse geometry solver that fits this chain ("puma560",
   /// "puma_book", "elbow", "stanford", "scara"), empty when only the numeric solver applies.
   std::string ik_family;
+  /// Link collision geometry (spec/80 §S2.2): empty, or one shape list per link 0..n.
+  RobotGeometry geometry;
 
   int dof() const { return static_cast<int>(joints.size()); }
 };

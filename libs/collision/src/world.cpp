@@ -1,0 +1,434 @@
+// CollisionWorld: FCL 0.7 geometry, collision checks and the signed-distance recipe of
+// spec/80 §S2.8 (never enable_signed_distance: its fallback asserts inside libfcl).
+#include "trajkit/collision/world.hpp"
+
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/math/bv/OBBRSS.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "trajkit/core/error.hpp"
+#include "trajkit/kinematics/forward.hpp"
+
+namespace trajkit::collision {
+namespace {
+
+using Geom = std::shared_ptr<fcl::CollisionGeometryd>;
+using Mesh = fcl::BVHModel<fcl::OBBRSSd>;
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+std::shared_ptr<Mesh> makeMesh(const std::vector<Vec3>& vertices, const std::vector<std::array<int, 3>>& triangles) {
+  std::vector<fcl::Vector3d> v(vertices.begin(), vertices.end());
+  std::vector<fcl::Triangle> t;
+  for (const auto& tri : triangles) t.emplace_back(tri[0], tri[1], tri[2]);
+  auto m = std::make_shared<Mesh>();
+  if (m->beginModel(static_cast<int>(t.size()), static_cast<int>(v.size())) != fcl::BVH_OK ||
+      m->addSubModel(v, t) != fcl::BVH_OK || m->endModel() != fcl::BVH_OK)
+    throwBadInput("FCL could not build a mesh of " + std::to_string(t.size()) + " triangles");
+  m->computeLocalAABB();
+  return m;
+}
+
+/// The 12-triangle surface of a box: the exact box–box distance path (§S2.8, fcl#508).
+std::shared_ptr<Mesh> makeBoxMesh(const Vec3& size) {
+  const Vec3 h = 0.5 * size;
+  std::vector<Vec3> v;
+  for (int i = 0; i < 8; ++i) v.emplace_back((i & 1 ? 1 : -1) * h.x(), (i & 2 ? 1 : -1) * h.y(), (i & 4 ? 1 : -1) * h.z());
+  const std::vector<std::array<int, 3>> t = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                                             {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  return makeMesh(v, t);
+}
+
+/// FCL geometry of a shape inflated by p (§S2.6): sphere/capsule r + p, cylinder r + p and
+/// l + 2p, box size + 2p. Halfspaces are handled analytically (nullptr).
+Geom makeGeometry(const ShapeSpec& s, double p) {
+  switch (s.type) {
+    case ShapeType::Sphere: return std::make_shared<fcl::Sphered>(s.radius + p);
+    case ShapeType::Box: return std::make_shared<fcl::Boxd>(s.size.x() + 2 * p, s.size.y() + 2 * p, s.size.z() + 2 * p);
+    case ShapeType::Cylinder: return std::make_shared<fcl::Cylinderd>(s.radius + p, s.length + 2 * p);
+    case ShapeType::Capsule: return std::make_shared<fcl::Capsuled>(s.radius + p, s.length);
+    case ShapeType::Mesh: return makeMesh(s.mesh->vertices, s.mesh->triangles);  // not inflatable
+    case ShapeType::Halfspace: return nullptr;
+  }
+  return nullptr;
+}
+
+fcl::Transform3d toFcl(const Frame& f) {
+  fcl::Transform3d t = fcl::Transform3d::Identity();
+  t.linear() = f.R;
+  t.translation() = f.p;
+  return t;
+}
+
+double typeMargin(ShapeType a, ShapeType b) {
+  auto either = [&](ShapeType t) { return a == t || b == t; };
+  if (either(ShapeType::Cylinder)) return 2e-3;
+  if (either(ShapeType::Mesh)) return 1e-4;
+  if (either(ShapeType::Capsule) && either(ShapeType::Box)) return 1e-4;
+  return 1e-6;
+}
+
+/// min over the shape of n·x and the point attaining it (exact for every primitive).
+std::pair<double, Vec3> support(const ShapeSpec& s, const Frame& T, const Vec3& n) {
+  const Vec3 z = T.R.col(2);
+  const double nz = n.dot(z);
+  switch (s.type) {
+    case ShapeType::Sphere: return {n.dot(T.p) - s.radius, T.p - s.radius * n};
+    case ShapeType::Capsule: {
+      const Vec3 end = T.p - (nz >= 0 ? 1.0 : -1.0) * 0.5 * s.length * z;
+      return {n.dot(end) - s.radius, end - s.radius * n};
+    }
+    case ShapeType::Cylinder: {
+      const Vec3 end = T.p - (nz >= 0 ? 1.0 : -1.0) * 0.5 * s.length * z;
+      Vec3 radial = n - nz * z;
+      const double rn = radial.norm();
+      const Vec3 pt = rn > 1e-15 ? Vec3(end - s.radius * radial / rn) : end;
+      return {n.dot(pt), pt};
+    }
+    case ShapeType::Box: {
+      Vec3 pt = T.p;
+      for (int i = 0; i < 3; ++i) pt -= (n.dot(T.R.col(i)) >= 0 ? 1.0 : -1.0) * 0.5 * s.size[i] * T.R.col(i);
+      return {n.dot(pt), pt};
+    }
+    case ShapeType::Mesh: {
+      double best = inf;
+      Vec3 at = T.p;
+      for (const Vec3& v : s.mesh->vertices) {
+        const Vec3 w = T * v;
+        if (n.dot(w) < best) best = n.dot(w), at = w;
+      }
+      return {best, at};
+    }
+    case ShapeType::Halfspace: return {-inf, T.p};
+  }
+  return {0, T.p};
+}
+
+}  // namespace
+
+struct CollisionWorld::Impl {
+  struct Entry {
+    ShapeSpec spec;
+    int link = -1;          ///< −1: obstacle
+    Geom geom, padded;      ///< unpadded; inflated for planning checks
+    std::shared_ptr<Mesh> boxMesh;
+    double rho = 0, pad = 0;
+  };
+  Robot robot;
+  Scene scene;
+  AllowedCollisionMatrix acm;
+  WorldOptions options;
+  std::vector<Entry> shapes;
+  int robotShapes = 0;
+  std::vector<CheckedPair> pairs;
+  int selfPairOffset = 0;
+  std::vector<StaticPair> staticPairs;
+  std::vector<std::string> warnings;
+  VecX r;
+  mutable std::atomic<long long> stateChecks{0}, distanceQueries{0}, exceptions{0};
+
+  std::vector<Frame> poses(const VecX& q) const {
+    std::vector<Frame> out(shapes.size());
+    const std::vector<Frame> links = linkFrames(robot, q);
+    for (std::size_t s = 0; s < shapes.size(); ++s) {
+      const Entry& e = shapes[s];
+      out[s] = e.link < 0 ? e.spec.pose : robot.base * links[e.link] * e.spec.pose;
+    }
+    return out;
+  }
+
+  double lowerBound(int a, int b, const std::vector<Frame>& T) const {
+    if (!std::isfinite(shapes[a].rho) || !std::isfinite(shapes[b].rho)) return -inf;
+    return (T[a].p - T[b].p).norm() - shapes[a].rho - shapes[b].rho;
+  }
+
+  SignedDistance halfspaceDistance(int a, int b, const std::vector<Frame>& T) const {
+    // a is the halfspace's partner, b the halfspace {n·x <= c}.
+    const ShapeSpec& h = shapes[b].spec;
+    const auto [m, pt] = support(shapes[a].spec, T[a], h.normal);
+    SignedDistance sd;
+    sd.d = m - h.offset;
+    sd.pA = pt;
+    sd.pB = pt - sd.d * h.normal;
+    sd.normal = -h.normal;
+    sd.penetrating = sd.d < 0;
+    return sd;
+  }
+
+  SignedDistance signedDistance(int a, int b, const std::vector<Frame>& T) const {
+    ++distanceQueries;
+    const ShapeType ta = shapes[a].spec.type, tb = shapes[b].spec.type;
+    if (tb == ShapeType::Halfspace) return halfspaceDistance(a, b, T);
+    if (ta == ShapeType::Halfspace) {
+      SignedDistance sd = halfspaceDistance(b, a, T);
+      std::swap(sd.pA, sd.pB);
+      sd.normal = -sd.normal;
+      return sd;
+    }
+    const fcl::Transform3d Ta = toFcl(T[a]), Tb = toFcl(T[b]);
+    const bool boxes = ta == ShapeType::Box && tb == ShapeType::Box;
+    auto penetration = [&](SignedDistance& sd) -> bool {
+      fcl::CollisionRequestd creq(8, true);
+      fcl::CollisionResultd cres;
+      fcl::collide(shapes[a].geom.get(), Ta, shapes[b].geom.get(), Tb, creq, cres);
+      if (!cres.isCollision()) return false;
+      double depth = 0;
+      for (std::size_t k = 0; k < cres.numContacts(); ++k) {
+        const fcl::Contactd& c = cres.getContact(k);
+        if (k == 0 || c.penetration_depth > depth) {
+          depth = c.penetration_depth;
+          sd.normal = c.normal;
+          sd.pA = sd.pB = c.pos;
+        }
+      }
+      sd.d = -depth;
+      sd.penetrating = true;
+      return true;
+    };
+    SignedDistance sd;
+    try {
+      // Box–box: SAT first (a box inside a box touches no triangle), then the exact
+      // triangle distance of the two 12-triangle meshes (GJK is off by 0.16 m in fcl#508).
+      if (boxes && penetration(sd)) return sd;
+      fcl::DistanceRequestd req(true, false);
+      req.gjk_solver_type = (ta == ShapeType::Cylinder || tb == ShapeType::Cylinder) ? fcl::GST_LIBCCD : fcl::GST_INDEP;
+      fcl::DistanceResultd res;
+      const fcl::CollisionGeometryd* ga = boxes ? shapes[a].boxMesh.get() : shapes[a].geom.get();
+      const fcl::CollisionGeometryd* gb = boxes ? shapes[b].boxMesh.get() : shapes[b].geom.get();
+      const double d = fcl::distance(ga, Ta, gb, Tb, req, res);
+      if (d > 0) {
+        sd.d = d;
+        sd.pA = res.nearest_points[0];
+        sd.pB = res.nearest_points[1];
+        const Vec3 dir = sd.pB - sd.pA;
+        sd.normal = dir.norm() > 0 ? Vec3(dir / dir.norm()) : Vec3::Zero();
+        return sd;
+      }
+      if (!boxes && penetration(sd)) return sd;
+      // The two narrowphases disagree (or meshes touch): touching.
+      sd.d = 0;
+      sd.pA = res.nearest_points[0];
+      sd.pB = res.nearest_points[1];
+      sd.penetrating = false;
+      return sd;
+    } catch (const std::exception&) {  // fcl#319: libccd's EPA can throw; count it as contact
+      ++exceptions;
+      SignedDistance bad;
+      bad.d = 0;
+      return bad;
+    }
+  }
+
+  bool collide(int a, int b, const std::vector<Frame>& T, bool padded) const {
+    const Entry &A = shapes[a], &B = shapes[b];
+    const double pad = padded ? A.pad + B.pad : 0.0;
+    if (lowerBound(a, b, T) > pad) return false;
+    const bool needsDistance = A.spec.type == ShapeType::Halfspace || B.spec.type == ShapeType::Halfspace ||
+                               (pad > 0 && (A.spec.type == ShapeType::Mesh || B.spec.type == ShapeType::Mesh));
+    if (needsDistance) {
+      const double d = signedDistance(a, b, T).d;
+      return pad > 0 ? d < pad : d <= 0;
+    }
+    try {
+      fcl::CollisionRequestd req;
+      fcl::CollisionResultd res;
+      fcl::collide((padded ? A.padded : A.geom).get(), toFcl(T[a]), (padded ? B.padded : B.geom).get(), toFcl(T[b]), req, res);
+      return res.isCollision();
+    } catch (const std::exception&) {
+      ++exceptions;
+      return true;
+    }
+  }
+};
+
+CollisionWorld::CollisionWorld(const Robot& robot, Scene scene, AllowedCollisionMatrix acm, WorldOptions options)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& w = *impl_;
+  w.robot = robot;
+  w.scene = std::move(scene);
+  w.acm = std::move(acm);
+  w.options = options;
+  if (robot.geometry.empty()) throwBadInput("robot '" + robot.name + "' has no collision geometry");
+  std::set<std::string> names;
+  std::vector<std::string> cylinders;
+  for (std::size_t link = 0; link < robot.geometry.links.size(); ++link)
+    for (const ShapeSpec& s : robot.geometry.links[link]) {
+      Impl::Entry e;
+      e.spec = s;
+      e.link = static_cast<int>(link);
+      e.pad = options.robotPadding;
+      w.shapes.push_back(e);
+      if (s.type == ShapeType::Cylinder && link > 0) cylinders.push_back(s.name);
+    }
+  w.robotShapes = static_cast<int>(w.shapes.size());
+  for (const Obstacle& o : w.scene.obstacles) {
+    Impl::Entry e;
+    e.spec = o.shape;
+    e.spec.name = o.name;
+    e.pad = o.shape.padding;
+    w.shapes.push_back(e);
+  }
+  for (Impl::Entry& e : w.shapes) {
+    if (!names.insert(e.spec.name).second) throwBadInput("shape name '" + e.spec.name + "' is used twice (robot and scene)");
+    e.geom = makeGeometry(e.spec, 0);
+    e.padded = e.pad > 0 && e.spec.type != ShapeType::Mesh ? makeGeometry(e.spec, e.pad) : e.geom;
+    if (e.spec.type == ShapeType::Box) e.boxMesh = makeBoxMesh(e.spec.size);
+    e.rho = boundingRadius(e.spec);
+  }
+  if (!cylinders.empty()) {
+    std::string list;
+    for (const std::string& c : cylinders) list += (list.empty() ? "" : ", ") + c;
+    w.warnings.push_back("cylinders on moving links (" + list +
+                         "): cylinder distances are only accurate to 2e-3 m in FCL 0.7; prefer capsules");
+  }
+  const VecX q0 = VecX::Zero(robot.dof());
+  const std::vector<Frame> T = w.poses(q0);
+  for (int s = 0; s < w.robotShapes; ++s)
+    for (int o = w.robotShapes; o < static_cast<int>(w.shapes.size()); ++o) {
+      if (w.shapes[s].link == 0) {
+        // Link 0 never moves (§S2.5): evaluate once; a colliding pair is excluded.
+        const SignedDistance sd = w.signedDistance(s, o, T);
+        if (sd.d <= 0) {
+          w.staticPairs.push_back({w.shapes[s].spec.name, w.shapes[o].spec.name, -sd.d});
+          w.warnings.push_back("static pair " + w.shapes[s].spec.name + "|" + w.shapes[o].spec.name +
+                               " (link 0 against an obstacle) is in contact at depth " + std::to_string(-sd.d) +
+                               " m and is excluded");
+        }
+        continue;
+      }
+      w.pairs.push_back({s, o, typeMargin(w.shapes[s].spec.type, w.shapes[o].spec.type)});
+    }
+  // Environment pairs first, then the enabled self pairs (the first colliding pair is reported).
+  w.selfPairOffset = static_cast<int>(w.pairs.size());
+  for (const auto& [a, b] : w.acm.enabled)
+    w.pairs.push_back({a, b, typeMargin(w.shapes[a].spec.type, w.shapes[b].spec.type)});
+  // A mesh obstacle that could enclose a robot shape (a mesh is a surface, §S2.3).
+  for (int o = w.robotShapes; o < static_cast<int>(w.shapes.size()); ++o) {
+    if (w.shapes[o].spec.type != ShapeType::Mesh) continue;
+    const auto box = w.shapes[o].spec.mesh->bounds();
+    double smallest = inf;
+    for (int s = 0; s < w.robotShapes; ++s) smallest = std::min(smallest, w.shapes[s].rho);
+    if ((box[1] - box[0]).minCoeff() > 2 * smallest)
+      w.warnings.push_back("enclosing_risk: mesh obstacle " + w.shapes[o].spec.name +
+                           " could enclose a robot shape undetected (a mesh is a surface, not a solid)");
+  }
+  w.r = collision::displacementBound(robot);
+  w.stateChecks = 0;
+  w.distanceQueries = 0;
+}
+
+CollisionWorld::~CollisionWorld() = default;
+
+const Robot& CollisionWorld::robot() const { return impl_->robot; }
+const Scene& CollisionWorld::scene() const { return impl_->scene; }
+const AllowedCollisionMatrix& CollisionWorld::acm() const { return impl_->acm; }
+const WorldOptions& CollisionWorld::options() const { return impl_->options; }
+int CollisionWorld::robotShapeCount() const { return impl_->robotShapes; }
+int CollisionWorld::shapeCount() const { return static_cast<int>(impl_->shapes.size()); }
+const std::string& CollisionWorld::shapeName(int s) const { return impl_->shapes.at(s).spec.name; }
+int CollisionWorld::shapeLink(int s) const { return impl_->shapes.at(s).link; }
+const ShapeSpec& CollisionWorld::shape(int s) const { return impl_->shapes.at(s).spec; }
+std::string CollisionWorld::pairName(int p) const {
+  const CheckedPair& c = impl_->pairs.at(p);
+  return shapeName(c.a) + "|" + shapeName(c.b);
+}
+const std::vector<CheckedPair>& CollisionWorld::pairs() const { return impl_->pairs; }
+const std::vector<StaticPair>& CollisionWorld::staticPairsIgnored() const { return impl_->staticPairs; }
+const std::vector<std::string>& CollisionWorld::warnings() const { return impl_->warnings; }
+std::vector<Frame> CollisionWorld::shapePoses(const VecX& q) const { return impl_->poses(q); }
+
+bool CollisionWorld::inCollision(const VecX& q, bool padded, CollisionReport* report) const {
+  ++impl_->stateChecks;
+  const std::vector<Frame> T = impl_->poses(q);
+  for (const CheckedPair& p : impl_->pairs)
+    if (impl_->collide(p.a, p.b, T, padded)) {
+      if (report) {
+        report->a = shapeName(p.a);
+        report->b = shapeName(p.b);
+        report->depth = std::max(0.0, -impl_->signedDistance(p.a, p.b, T).d);
+      }
+      return true;
+    }
+  return false;
+}
+
+std::vector<int> CollisionWorld::collidingPairs(const VecX& q) const {
+  const std::vector<Frame> T = impl_->poses(q);
+  std::vector<int> out;
+  for (std::size_t k = 0; k < impl_->pairs.size(); ++k)
+    if (impl_->collide(impl_->pairs[k].a, impl_->pairs[k].b, T, false)) out.push_back(static_cast<int>(k));
+  return out;
+}
+
+int CollisionWorld::selfPairOffset() const { return impl_->selfPairOffset; }
+
+SignedDistance CollisionWorld::signedDistance(int a, int b, const VecX& q) const {
+  return impl_->signedDistance(a, b, impl_->poses(q));
+}
+SignedDistance CollisionWorld::signedDistance(int a, int b, const std::vector<Frame>& poses) const {
+  return impl_->signedDistance(a, b, poses);
+}
+
+Clearance CollisionWorld::clearance(const VecX& q) const {
+  const std::vector<Frame> T = impl_->poses(q);
+  const std::vector<CheckedPair>& pairs = impl_->pairs;
+  // Visit pairs by their bounding-sphere lower bound; stop when it exceeds the minimum so far.
+  std::vector<std::pair<double, int>> order;
+  order.reserve(pairs.size());
+  for (std::size_t k = 0; k < pairs.size(); ++k) order.emplace_back(impl_->lowerBound(pairs[k].a, pairs[k].b, T), static_cast<int>(k));
+  std::sort(order.begin(), order.end());
+  Clearance c;
+  for (const auto& [lb, k] : order) {
+    if (lb - 2e-3 > c.certified) break;  // 2e-3 = the largest margin: d − margin ≥ lb − 2e-3
+    const SignedDistance sd = impl_->signedDistance(pairs[k].a, pairs[k].b, T);
+    c.d = std::min(c.d, sd.d);
+    if (sd.d - pairs[k].margin < c.certified) {
+      c.certified = sd.d - pairs[k].margin;
+      c.pair = k;
+      c.detail = sd;
+    }
+  }
+  return c;
+}
+
+const VecX& CollisionWorld::displacementBound() const { return impl_->r; }
+double CollisionWorld::displacement(const VecX& dq) const { return impl_->r.dot(dq.cwiseAbs()); }
+
+Counters CollisionWorld::counters() const {
+  return {impl_->stateChecks.load(), impl_->distanceQueries.load(), impl_->exceptions.load()};
+}
+void CollisionWorld::resetCounters() const {
+  impl_->stateChecks = 0;
+  impl_->distanceQueries = 0;
+}
+
+VecX displacementBound(const Robot& robot) {
+  const int n = robot.dof();
+  VecX r = VecX::Zero(n);
+  for (int i = 1; i <= n; ++i) {  // joint i (1-based) moves links i..n about the axis through o_{i−1}
+    const DHJoint& ji = robot.joints[i - 1];
+    if (!ji.revolute()) {
+      r[i - 1] = 1;
+      continue;
+    }
+    double reach = 0, best = 0;
+    for (int j = i; j <= n; ++j) {
+      const DHJoint& jj = robot.joints[j - 1];
+      if (!(j == i && ji.variable == JointVariable::Alpha)) reach += std::hypot(jj.a, jj.d);
+      if (static_cast<int>(robot.geometry.links.size()) > j)
+        for (const ShapeSpec& s : robot.geometry.links[j]) best = std::max(best, reach + s.pose.p.norm() + boundingRadius(s));
+    }
+    r[i - 1] = best;
+  }
+  return r;
+}
+
+}  // namespace trajkit::collision

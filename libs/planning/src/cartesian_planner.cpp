@@ -11,6 +11,7 @@
 #include "trajkit/core/angle.hpp"
 #include "trajkit/core/axis_angle.hpp"
 #include "trajkit/core/error.hpp"
+#include "trajkit/core/progress.hpp"
 #include "trajkit/kinematics/forward.hpp"
 #include "trajkit/kinematics/inverse.hpp"
 #include "trajkit/kinematics/jacobian.hpp"
@@ -295,6 +296,7 @@ CartesianTrajectory planCartesian(const Robot& robot, const VecX& q_start,
   std::string branch = branchOf(q_start);
   out.samples.reserve(times.size());
   for (double t : times) {
+    reportProgress(static_cast<double>(out.samples.size()) / static_cast<double>(times.size()));
     const CartesianState st = plan.at(t);
     const std::string& label = plan.segments()[st.segment].label;
     CartesianSample smp;

@@ -88,6 +88,14 @@ TEST(Urdf, HandWrittenPumaMatchesItsDHTwin) {
   EXPECT_NEAR(urdf.actuators[0].Tc_pos, 25.98360650 / 62.6111, 1e-15);
 }
 
+TEST(Urdf, LoadRobotReadsUrdfFiles) {
+  // a *.urdf path wherever a robot name or file is taken (command line ROBOT, problem files)
+  const Robot r = loadRobot(kHandUrdf);
+  EXPECT_EQ(r.name, "puma560_urdf");
+  expectSameMechanism(r, loadRobot("puma560"), 5350);
+  EXPECT_THROW(loadRobot("no_such_arm.urdf"), Error);
+}
+
 TEST(Urdf, ChainEndsAndFixedJointsMerge) {
   // base_link: an inner link; tip_link before the fixed flange: the same mechanism, no tool offset
   const Robot full = importUrdf(kHandUrdf);

@@ -32,7 +32,15 @@ TEST_P(ReferenceProblem, SolvesAndMatchesGolden) {
   std::replace(name.begin(), name.end(), '/', '-');
   const std::string out = freshDirectory("problem-" + name);
   const CommandResult r = runTrajkit("solve 'problems/" + rel.string() + "' --quiet --no-plots --out '" + out + "'");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // A problem whose first line is "# exit: N" is a reported failure (result.json and exit N).
+  int expectedExit = 0;
+  {
+    std::ifstream f(fs::path(TRAJKIT_SOURCE_DIR) / "problems" / rel);
+    std::string first;
+    std::getline(f, first);
+    if (first.rfind("# exit: ", 0) == 0) expectedExit = std::stoi(first.substr(8));
+  }
+  ASSERT_EQ(r.exit_code, expectedExit) << r.err;
   std::ifstream a(out + "/result.json"), g(golden);
   const nlohmann::json actual = nlohmann::json::parse(a), expected = nlohmann::json::parse(g);
   const std::vector<std::string> diffs = compareJson(actual, expected, {}, {"timings"});

@@ -105,6 +105,13 @@ SolveReport solveProblem(const std::filesystem::path& file, const SolveOptions& 
   out.result()["timings"]["total_s"] = seconds;
   SolveReport report{p.context.name, p.kind->name,
                      options.out_dir.empty() ? std::filesystem::path("out") / p.context.name : options.out_dir, {}, seconds};
+  if (!out.failure().empty()) {
+    // A reported failure (e.g. a planner's no_solution): result.json says why, nothing else is written.
+    Output summary;
+    summary.result() = out.result();
+    summary.write(report.out_dir, false);
+    throwNumerical(out.failure());
+  }
   report.files = out.write(report.out_dir, options.plots);
   return report;
 }

@@ -12,6 +12,7 @@ ProblemKind dynamicsInverseKind();
 ProblemKind dynamicsSimulateKind();
 ProblemKind planJointKind();
 ProblemKind planCartesianKind();
+ProblemKind planCollisionFreeKind();
 ProblemKind designLqrKind();
 ProblemKind designPlaceKind();
 ProblemKind designKalmanKind();

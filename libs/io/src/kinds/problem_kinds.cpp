@@ -10,6 +10,7 @@ std::vector<ProblemKind> allProblemKinds() {
       dynamicsSimulateKind(),
       planJointKind(),
       planCartesianKind(),
+      planCollisionFreeKind(),
       designC2dKind(),
       designPlaceKind(),
       designLqrKind(),

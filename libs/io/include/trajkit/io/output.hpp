@@ -34,6 +34,11 @@ class Output {
 
   const std::vector<std::pair<std::string, Table>>& tables() const { return tables_; }
 
+  /// Marks the solve as a numerical failure that is still reported: solveProblem() then writes
+  /// result.json alone (no tables or plots) and throws a Numerical error with `message` (exit 1).
+  void fail(std::string message) { failure_ = std::move(message); }
+  const std::string& failure() const { return failure_; }
+
   /// Writes result.json, the tables, texts and (if `plots` and gnuplot is found) the plots
   /// into `dir` (created if needed). Returns the names of the files written.
   std::vector<std::string> write(const std::filesystem::path& dir, bool plots) const;
@@ -43,6 +48,7 @@ class Output {
   std::vector<std::pair<std::string, Table>> tables_;
   std::vector<std::pair<std::string, std::string>> texts_;
   std::vector<Plot> plots_;
+  std::string failure_;
 };
 
 /// A JSON array of arrays from a matrix / a JSON array from a vector.

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <vector>
 
 namespace trajkit::optimize {
 namespace {
@@ -27,17 +28,34 @@ Lp2Result maximize(double cu, double cx, std::span<const HalfPlane> rows, const 
   const std::size_t m = rows.size();
   const double B = o.box, tol = o.feasibility_tol;
   double u = boxOptimum(cu, B), x = boxOptimum(cx, B);
+  // Insertion order: the first `ordered_prefix` rows as given (the caller's bounding rows),
+  // then the rest permuted by i ↦ (start + i·stride) mod m' with gcd(stride, m') = 1.
+  const std::size_t prefix = std::min<std::size_t>(o.ordered_prefix, m), rest = m - prefix;
   std::size_t start = 0, stride = 1;
-  if (m > 1) {
-    std::uint64_t z = o.seed + 0x9e3779b97f4a7c15ULL * m;  // splitmix64 of (seed, m)
+  if (rest > 1) {
+    std::uint64_t z = o.seed + 0x9e3779b97f4a7c15ULL * rest;  // splitmix64 of (seed, m')
     z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
     z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
     z ^= z >> 31;
-    start = static_cast<std::size_t>(z % m);
-    stride = 1 + static_cast<std::size_t>((z >> 32) % m);
-    while (std::gcd(stride, m) != 1) stride = stride % m + 1;
+    start = static_cast<std::size_t>(z % rest);
+    stride = 1 + static_cast<std::size_t>((z >> 32) % rest);
+    while (std::gcd(stride, rest) != 1) stride = stride % rest + 1;
   }
-  auto at = [&](std::size_t i) -> const HalfPlane& { return rows[(start + i * stride) % m]; };
+  constexpr std::size_t kStack = 128;
+  std::uint32_t stackOrder[kStack];
+  std::vector<std::uint32_t> heapOrder;
+  std::uint32_t* order = stackOrder;
+  if (m > kStack) {
+    heapOrder.resize(m);
+    order = heapOrder.data();
+  }
+  for (std::size_t i = 0; i < prefix; ++i) order[i] = static_cast<std::uint32_t>(i);
+  for (std::size_t i = 0, idx = start; i < rest; ++i) {
+    order[prefix + i] = static_cast<std::uint32_t>(prefix + idx);
+    idx += stride;
+    if (idx >= rest) idx -= rest;
+  }
+  auto at = [&](std::size_t i) -> const HalfPlane& { return rows[order[i]]; };
 
   for (std::size_t i = 0; i < m; ++i) {
     const HalfPlane& h = at(i);

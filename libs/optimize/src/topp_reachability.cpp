@@ -17,7 +17,13 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr double kXCap = 1e12;      // LP-boundedness guard on x (§O4.6)
-constexpr double kFeasTol = 1e-10;  // feasibility tolerance of the normalised rows
+
+/// §O4.6's LP options, the stage's four bounding rows inserted first.
+const Lp2Options kLp = [] {
+  Lp2Options o;
+  o.ordered_prefix = 4;
+  return o;
+}();
 
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
@@ -34,18 +40,19 @@ UxRow toUx(const StageRows& r, int j, double d) { return {2 * d * r.beta[j], r.a
 void stageHalfPlanes(const StageRows& r, int k, double d, double xMax, std::array<double, 2> next, std::vector<HalfPlane>& hp,
                      int skipJoint = -1, int skipKind = -1, bool skipVelocity = false) {
   hp.clear();
-  for (int j = r.offset[k]; j < r.offset[k + 1]; ++j) {
-    if (r.tag[j].joint == skipJoint && static_cast<int>(r.tag[j].kind) == skipKind) continue;
-    const UxRow w = toUx(r, j, d);
-    const double sc = 1.0 / std::max(std::abs(w.au), std::abs(w.ax));
-    if (std::isfinite(w.hi)) hp.push_back({w.au * sc, w.ax * sc, w.hi * sc});
-    if (std::isfinite(w.lo)) hp.push_back({-w.au * sc, -w.ax * sc, -w.lo * sc});
-  }
-  hp.push_back({0, -1, 0});
+  // the bounding rows first (Lp2Options::ordered_prefix = 4): a parallelogram
   hp.push_back({0, 1, skipVelocity ? kXCap : std::min(xMax, kXCap)});
   const double sc = 1.0 / std::max(1.0, 2 * d);
   hp.push_back({2 * d * sc, sc, next[1] * sc});
+  hp.push_back({0, -1, 0});
   hp.push_back({-2 * d * sc, -sc, -next[0] * sc});
+  for (int j = r.offset[k]; j < r.offset[k + 1]; ++j) {
+    if (r.tag[j].joint == skipJoint && static_cast<int>(r.tag[j].kind) == skipKind) continue;
+    const UxRow w = toUx(r, j, d);
+    const double s = 1.0 / std::max(std::abs(w.au), std::abs(w.ax));
+    if (std::isfinite(w.hi)) hp.push_back({w.au * s, w.ax * s, w.hi * s});
+    if (std::isfinite(w.lo)) hp.push_back({-w.au * s, -w.ax * s, -w.lo * s});
+  }
 }
 
 /// Names the limit family whose removal makes stage k's set non-empty.
@@ -59,11 +66,11 @@ std::string bindingLimit(const StageRows& r, int k, double d, double xMax, std::
   auto add = [&](const std::string& what) { found += (found.empty() ? "" : ", ") + what; };
   for (const auto& [kind, joint] : families) {
     stageHalfPlanes(r, k, d, xMax, next, hp, joint, kind);
-    if (maximize(0, 1, hp).feasible)
+    if (maximize(0, 1, hp, kLp).feasible)
       add(std::string(kind == static_cast<int>(RowKind::Torque) ? "torque" : "acceleration") + " joint " + std::to_string(joint + 1));
   }
   stageHalfPlanes(r, k, d, xMax, next, hp, -1, -1, true);
-  if (maximize(0, 1, hp).feasible) add("velocity");
+  if (maximize(0, 1, hp, kLp).feasible) add("velocity");
   return found.empty() ? "several limits together" : found;
 }
 
@@ -119,8 +126,8 @@ ToppResult solveToppReachability(const ToppProblem& p, const PathCoefficients& p
   for (int k = N - 1; k >= 0; --k) {
     const double d = p.grid[k + 1] - p.grid[k];
     stageHalfPlanes(rows, k, d, pc.b_max[k], r.controllable[k + 1], hp);
-    const Lp2Result hi = maximize(0, 1, hp);
-    const Lp2Result lo = hi.feasible ? maximize(0, -1, hp) : hi;
+    const Lp2Result hi = maximize(0, 1, hp, kLp);
+    const Lp2Result lo = hi.feasible ? maximize(0, -1, hp, kLp) : hi;
     if (!hi.feasible || !lo.feasible) {
       const std::string binding = bindingLimit(rows, k, d, pc.b_max[k], r.controllable[k + 1], hp);
       return fail(Status::Infeasible, k, binding,

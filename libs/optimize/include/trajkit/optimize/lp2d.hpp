@@ -22,6 +22,9 @@ struct Lp2Options {
   double feasibility_tol = 1e-10;  ///< a half-plane may be violated by this much (in the units of normalised rows)
   double box = 1e12;               ///< implicit bound |u|, |x| ≤ box that makes every LP bounded
   std::uint64_t seed = 0x9e3779b97f4a7c15ULL;  ///< order of insertion (a fixed permutation per seed)
+  /// The first rows are inserted in the given order before the permuted rest (0: all
+  /// permuted) — e.g. bounding rows, so that the early vertices are those of a bounded set.
+  int ordered_prefix = 0;
 };
 
 /// max cu·u + cx·x over the half-planes (and the box). The caller should normalise each

@@ -21,6 +21,7 @@ ProblemKind designDecoupleKind();
 ProblemKind designPidKind();
 ProblemKind designRobotServoKind();
 ProblemKind designRobotTrackingKind();
+ProblemKind optimizePathTimingKind();
 
 /// The registry, in listing order (problem_kinds.cpp).
 std::vector<ProblemKind> allProblemKinds();

@@ -20,6 +20,7 @@ std::vector<ProblemKind> allProblemKinds() {
       designPidKind(),
       designRobotServoKind(),
       designRobotTrackingKind(),
+      optimizePathTimingKind(),
   };
 }
 

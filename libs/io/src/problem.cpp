@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "kinds/kinds.hpp"
+#include "solve_session.hpp"
 #include "trajkit/core/error.hpp"
 #include "trajkit/io/robot_file.hpp"
 
@@ -97,6 +98,7 @@ SolveReport checkProblem(const std::filesystem::path& file) {
 SolveReport solveProblem(const std::filesystem::path& file, const SolveOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   Parsed p = parse(file, options.quiet);
+  SolveSession session(p.context.name, options.quiet);
   Output out;
   out.result()["problem"] = p.context.name;
   out.result()["kind"] = p.kind->name;
@@ -105,7 +107,9 @@ SolveReport solveProblem(const std::filesystem::path& file, const SolveOptions& 
   out.result()["timings"]["total_s"] = seconds;
   SolveReport report{p.context.name, p.kind->name,
                      options.out_dir.empty() ? std::filesystem::path("out") / p.context.name : options.out_dir, {}, seconds};
+  session.beginWriting();
   report.files = out.write(report.out_dir, options.plots);
+  session.endWriting();
   return report;
 }
 

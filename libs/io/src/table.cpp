@@ -2,10 +2,13 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "trajkit/core/parse_number.hpp"
+#include "trajkit/io/limits.hpp"
+#include "trajkit/io/untrusted_input.hpp"
 
 namespace trajkit::io {
 namespace {
@@ -52,14 +55,21 @@ Table readCsv(const std::filesystem::path& path, const SourceLocation& reference
     if (referencedFrom.file.empty()) throwBadInput(message, {path.string(), line, 0, ""});
     throwBadInput("in " + where + ": " + message, referencedFrom);
   };
-  std::ifstream in(path);
-  if (!in) fail(0, "cannot read the CSV file (does it exist?)");
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) fail(0, "is a directory, not a CSV file");
+  std::string text;
+  if (!readFileBounded(path.string(), limits::kMaxInputFileBytes, text)) fail(0, "cannot read the CSV file (does it exist?)");
+  if (text.size() > limits::kMaxInputFileBytes)
+    fail(0, "the CSV file is larger than " + std::to_string(limits::kMaxInputFileBytes >> 20) + " MiB");
+  std::istringstream in(text);
   Table t;
   std::string line;
   int lineNo = 0;
   std::vector<std::vector<double>> rows;
   while (std::getline(in, line)) {
     ++lineNo;
+    if (const std::string binary = binaryContentProblem(line); !binary.empty())
+      fail(lineNo, "not a CSV file: " + binary);
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     const std::vector<std::string> cells = splitCsvLine(line);
     if (t.header.empty()) {
@@ -72,7 +82,7 @@ Table readCsv(const std::filesystem::path& path, const SourceLocation& reference
     std::vector<double> row;
     for (const std::string& c : cells) {
       const ParsedNumber parsed = parseNumber(c);
-      if (parsed.status != NumberStatus::Ok) fail(lineNo, "expected a finite number, got '" + c + "'");
+      if (parsed.status != NumberStatus::Ok) fail(lineNo, "expected a finite number, got '" + excerpt(c) + "'");
       const double v = parsed.value;
       row.push_back(v);
     }

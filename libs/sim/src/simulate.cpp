@@ -15,6 +15,7 @@
 #include <boost/numeric/odeint.hpp>
 
 #include "trajkit/core/error.hpp"
+#include "trajkit/core/progress.hpp"
 #include "trajkit/dynamics/energy.hpp"
 #include "trajkit/dynamics/forward_dynamics.hpp"
 #include "trajkit/dynamics/workspace.hpp"
@@ -186,6 +187,7 @@ class Run {
     for (long j = 0; j < segments_ && status_ == SimulationStatus::Finished; ++j) {
       const bool last = j + 1 == segments_;
       const double seg_end = last ? t_end_ : t0_ + static_cast<double>(j + 1) * Tc_;
+      reportProgress(static_cast<double>(j) / static_cast<double>(segments_));
       if (!control(t)) break;
       while (status_ == SimulationStatus::Finished && k_ < log_grid_ && logTime(k_) <= t + tol_) record(t, x_);
       if (status_ != SimulationStatus::Finished) break;

@@ -2,6 +2,8 @@
 #include <memory>
 
 #include "common.hpp"
+#include "continuity_output.hpp"
+#include "trajkit/io/limits.hpp"
 #include "kinds.hpp"
 #include "trajkit/core/error.hpp"
 #include "trajkit/sim/pd_gravity.hpp"
@@ -97,6 +99,22 @@ SimulationOptions readOptions(const Value& root, const Robot& robot) {
   return o;
 }
 
+/// A run that cannot finish or whose log would fill the disk is bad input, found by `check`:
+/// controller calls duration/control_period, RK4 steps duration/step (also bounded by
+/// max_steps at run time), log rows duration/log_period.
+void requireBoundedRun(const Value& root, const SimulationOptions& o) {
+  const SourceLocation where = root.at("duration", "").where();
+  const double calls = o.duration / o.control_period;
+  limits::require(calls, limits::kMaxSimulationSteps, "the simulation", "controller calls (duration / control_period)",
+                  "shorten 'duration' or lengthen 'control_period'", where);
+  if (o.integrator == Integrator::RK4)
+    limits::require(o.duration / o.step, static_cast<double>(o.max_steps), "the simulation", "RK4 steps (duration / step)",
+                    "shorten 'duration' or lengthen 'integrator.step'", where);
+  const double rows = o.duration / (o.log_period > 0 ? o.log_period : o.control_period);
+  limits::require(rows, limits::kMaxOutputSamples, "simulation.csv", "rows (duration / log_period)",
+                  "shorten 'duration' or lengthen 'log_period'", where);
+}
+
 }  // namespace
 
 ProblemKind dynamicsSimulateKind() {
@@ -114,7 +132,9 @@ ProblemKind dynamicsSimulateKind() {
     input.qd0 = initial.has("qd") ? initial.at("qd", "").angles(robot.dof()) : VecX::Zero(robot.dof());
     const ControllerFactory makeController = readInput(root.at("input", "{pd_gravity: {...}} or {torque: {...}}"), context, robot);
     const SimulationOptions options = readOptions(root, robot);
-    return [robot, input, makeController, options](Output& out) {
+    requireBoundedRun(root, options);
+    const bool quiet = context.quiet;
+    return [robot, input, makeController, options, quiet](Output& out) {
       std::unique_ptr<Controller> controller = makeController();
       const SimulationResult r = simulate(robot, *controller, input, options);
       if (!r.ok())
@@ -141,6 +161,17 @@ ProblemKind dynamicsSimulateKind() {
         e << log.kinetic, log.potential, log.energy;
         extra.push_back({"energy", e});
       }
+      // The integrated q̇ is continuous; q̈ steps with the held torque at every control instant
+      // (and with Coulomb friction), so between log samples longer than a control period the
+      // samples need not explain Δq̇.
+      const ContinuityNote note =
+          options.log_period > options.control_period
+              ? ContinuityNote{"q̈ changes between the log samples (the torque is held per control period, friction switches)",
+                               "log every control period (omit log_period) to see the motion between the samples"}
+              : ContinuityNote{};
+      // Such a sampling artefact is reported in result.json, not on the terminal.
+      writeContinuity(out, {log.t, log.q, log.qd, log.qdd}, {ContinuityGuarantee{true, true, false}}, note,
+                      quiet || !note.cause.empty());
       out.addTable("simulation.csv", jointTrajectoryTable({log.t, log.q, log.qd, log.qdd}, extra));
       const int n = robot.dof();
       Plot q{"q.png", robot.name + ": joint positions", "simulation.csv", 0, {}, "t [s]", "q [rad | m]"};

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "common.hpp"
+#include "continuity_output.hpp"
 #include "kinds.hpp"
 #include "plan_common.hpp"
 #include "trajkit/core/axis_angle.hpp"
@@ -267,6 +268,39 @@ nlohmann::json jointLimitsJson(const Robot& robot, const Samples& smp) {
   return {{"qd", limitReport(qdReached, qdLim)}, {"qdd", limitReport(qddReached, qddLim)}, {"within_limits", within}};
 }
 
+/// What plan.cartesian guarantees for the joint motion (spec/30 §S10; the joints inherit the
+/// tool's smoothness through the inverse geometry) and why its velocity may jump.
+void writeCartesianContinuity(Output& out, const CartesianSetup& s, const JointSamples& smp, bool quiet) {
+  ContinuityGuarantee g;
+  ContinuityNote note;
+  const std::string beltType = s.conveyor ? s.conveyor->description.value("type", "") : "";
+  const bool steadyBelt = !s.conveyor || (beltType == "profile" && s.conveyor->description.value("a", 0.0) == 0.0);
+  const OrientationMode o = s.options.orientation;
+  // Quartic position blends with a rotation-vector quartic or Euler angles on quartics are
+  // C²; parabolic blends, (4.58a)/(4.58b) and Paul's ω step the acceleration.
+  g.acceleration = steadyBelt && (o == OrientationMode::RotVecQuartic ||
+                                  (o == OrientationMode::EulerZYZ && s.options.blend == BlendKind::Quartic));
+  if (s.sampling.mode == "coarse_fine") {
+    g = {false, false, false};
+    note = {"coarse/fine scheme (spec/30 S6.3): the joint processors extrapolate the coarse samples linearly, so q and q̇"
+            " step at every coarse sample",
+            "sample the plan directly (`sampling: {mode: fixed}`), or retime with optimize.path_timing"};
+  } else if (s.pursuit) {
+    g = {true, false, false};
+    note = {"pursuit (spec/30 S7.2, book 4.5.1): each step's velocity is not matched to the previous one",
+            "plan with `pursuit: false` (the goal frames ride on the belt exactly, 4.84)"};
+  } else if (o == OrientationMode::PaulDrive) {
+    g.velocity = false;
+    note = {"Paul drive transform (spec/30 S8.3): ω jumps by 2|sin(ϑ/2)|·|φ̇| at the blend start and end (±τ)",
+            "use `orientation: rotvec_quartic` (continuous ω and ε), or retime with optimize.path_timing"};
+  } else if (beltType == "table") {
+    g.velocity = false;
+    note = {"conveyor speed step: the goal frames follow the belt, whose table profile changes speed abruptly",
+            "give a smooth belt profile ({s0, v, a} or {s0, v, stop_at, decel})"};
+  }
+  writeContinuity(out, smp, {g}, note, quiet);
+}
+
 nlohmann::json limitsJson(const CartesianLimits& l) {
   return {{"v_max", l.v_max}, {"a_max", l.a_max}, {"w_max", l.w_max}, {"e_max", l.e_max}};
 }
@@ -274,7 +308,7 @@ nlohmann::json limitsJson(const CartesianLimits& l) {
 /// §4.5.1 with a moving conveyor: the commanded pose chases the moving goals sample by sample
 /// (pursueCartesian, corrected (4.67) [FIX-E2]); rates by differences of the samples. The final
 /// pose error tends to 0 with Δt (T-C8), it is not exact: it is reported.
-void solvePursuit(const CartesianSetup& setup, Output& out) {
+void solvePursuit(const CartesianSetup& setup, Output& out, bool quiet) {
   const Robot& robot = setup.robot;
   const ConveyorSignal signal = signalOf(setup);
   CartesianTrajectory traj;
@@ -300,6 +334,7 @@ void solvePursuit(const CartesianSetup& setup, Output& out) {
   const Frame goal = setup.vias.back().T0m(signal ? signal(lastSample.t).s : 0.0);
   r["final"] = {{"time", lastSample.t}, {"q", toJson(lastSample.q)},
                 {"position_error", (lastSample.T0m.p - goal.p).norm()}, {"angle_error", angleBetween(lastSample.T0m.R, goal.R)}};
+  writeCartesianContinuity(out, setup, smp.joints, quiet);
   addTableAndPlots(out, robot, smp);
 }
 
@@ -315,13 +350,16 @@ ProblemKind planCartesianKind() {
     const CartesianSetup setup = readSetup(root, context);
     // The continuous plan is cheap: build it now so that `trajkit check` finds what the
     // planner rejects as bad input; numerical failures are the solve's to report.
+    std::optional<double> duration;
     try {
-      buildPlan(setup);
+      duration = buildPlan(setup).duration() + setup.options.hold_time;
     } catch (const Error& e) {
       if (e.kind() == ErrorKind::BadInput) throwBadInput(e.message(), root.at("via_points", "").where());
     }
-    if (setup.pursuit) return [setup](Output& out) { solvePursuit(setup, out); };
-    return [setup](Output& out) {
+    if (duration) requireSampleCount(*duration, setup.sampling, root);
+    const bool quiet = context.quiet;
+    if (setup.pursuit) return [setup, quiet](Output& out) { solvePursuit(setup, out, quiet); };
+    return [setup, quiet](Output& out) {
       const Robot& robot = setup.robot;
       const CartesianPlan plan = buildPlan(setup);
       checkGoalsReachable(setup, plan);
@@ -399,6 +437,7 @@ ProblemKind planCartesianKind() {
       const Frame fkEnd = forwardKinematics(robot, qEnd);
       r["final"] = {{"time", tEnd}, {"q", toJson(qEnd)}, {"branch", indicators(robot, qEnd)},
                     {"position_error", (fkEnd.p - goalEnd.p).norm()}, {"angle_error", angleBetween(fkEnd.R, goalEnd.R)}};
+      writeCartesianContinuity(out, setup, smp.joints, quiet);
 
       addTableAndPlots(out, robot, smp);
     };

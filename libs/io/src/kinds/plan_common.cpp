@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "trajkit/io/limits.hpp"
 #include "trajkit/planning/trajectory.hpp"
 
 namespace trajkit::io {
@@ -43,6 +44,12 @@ SamplingSpec readSampling(const std::optional<Value>& v, std::initializer_list<c
     v->fail("the fine period (" + std::to_string(s.period) + " s) must not exceed coarse_period (" +
             std::to_string(s.coarse_period) + " s)");
   return s;
+}
+
+void requireSampleCount(double duration, const SamplingSpec& s, const Value& root) {
+  const std::optional<Value> sampling = root.find("sampling");
+  limits::require(duration / s.period, limits::kMaxOutputSamples, "trajectory.csv", "samples (duration / sampling.period)",
+                  "lengthen 'sampling.period' or shorten the motion", (sampling ? *sampling : root).where());
 }
 
 nlohmann::json toJson(const SamplingSpec& s) {

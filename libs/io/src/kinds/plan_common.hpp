@@ -39,6 +39,9 @@ struct SamplingSpec {
   double coarse_period = 0.05;  ///< coarse_fine: period of the planner (book: 50 ms)
 };
 SamplingSpec readSampling(const std::optional<Value>& v, std::initializer_list<const char*> modes);
+/// BadInput at `sampling:` (or the root) when a plan of this duration would write more than
+/// limits::kMaxOutputSamples rows.
+void requireSampleCount(double duration, const SamplingSpec& s, const Value& root);
 nlohmann::json toJson(const SamplingSpec& s);
 
 /// A joint-limit vector: a list of n positive numbers, or one number for every joint. The

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "common.hpp"
+#include "continuity_output.hpp"
 #include "kinds.hpp"
 #include "plan_common.hpp"
 #include "trajkit/core/angle.hpp"
@@ -251,7 +252,35 @@ SampledTrajectory sampleJointPlan(const Trajectory& traj, const SamplingSpec& s)
   return sample(traj, s.period, SamplingMode::FixedRate);
 }
 
-void solveOnConveyor(JointSetup& setup, Output& out) {
+/// What plan.joint guarantees (spec/30 §S10) and why its velocity may jump: the coarse/fine
+/// extrapolation steps q̇ every coarse period (§S6.3); on a conveyor q̇ = Ṗ + k·ṡ follows the
+/// belt speed, which a table profile steps, and the Book replanning policy jumps by ≈ k_old·ṡ
+/// at each switch (§S5.3); the acceleration is continuous only for quartic blends (with a
+/// belt at constant speed).
+void writeJointContinuity(Output& out, const JointSetup& s, const JointSamples& smp, bool quiet) {
+  ContinuityGuarantee g;
+  ContinuityNote note;
+  const std::string beltType = s.conveyor ? s.conveyor->description.value("type", "") : "";
+  g.acceleration = s.input.blend == BlendKind::Quartic &&
+                   (!s.conveyor || (beltType == "profile" && s.conveyor->description.value("a", 0.0) == 0.0));
+  if (s.sampling.mode == "coarse_fine") {
+    g = {false, false, false};
+    note = {"coarse/fine scheme (spec/30 S6.3): the joint processors extrapolate the coarse samples linearly, so q and q̇"
+            " step at every coarse sample",
+            "sample the plan directly (`sampling: {mode: fixed}`), or retime with optimize.path_timing"};
+  } else if (s.conveyor && s.policy == ConveyorJointPolicy::Book) {
+    g.velocity = false;
+    note = {"the book's replanning policy on a moving conveyor (spec/30 S5.3): q̇ jumps by about k_old·ṡ at each switch",
+            "use `conveyor_policy: corrected`"};
+  } else if (s.conveyor && beltType == "table") {
+    g.velocity = false;
+    note = {"conveyor speed step: q̇ = Ṗ + k·ṡ follows the belt speed, which a table profile changes abruptly",
+            "give a smooth belt profile ({s0, v, a} or {s0, v, stop_at, decel})"};
+  }
+  writeContinuity(out, smp, {g}, note, quiet);
+}
+
+void solveOnConveyor(JointSetup& setup, Output& out, bool quiet) {
   const ConveyorJointPlan p = planOnConveyor(setup);
   const Robot& robot = setup.robot;
   const int n = robot.dof();
@@ -323,6 +352,7 @@ void solveOnConveyor(JointSetup& setup, Output& out) {
     final["angle_error"] = Eigen::AngleAxisd(Mat3(fk.R.transpose() * goal.R)).angle();
   }
   r["final"] = final;
+  writeJointContinuity(out, setup, {smp.t, smp.q, smp.qd, smp.qdd}, quiet);
   out.addTable("trajectory.csv", jointTrajectoryTable({smp.t, smp.q, smp.qd, smp.qdd}));
   addJointPlots(out, robot.name, "trajectory.csv", n);
 }
@@ -342,13 +372,14 @@ ProblemKind planJointKind() {
     // solve's to report.
     try {
       JointSetup trial = setup;
-      if (trial.conveyor) planOnConveyor(trial);
-      else plan(trial);
+      const double duration = trial.conveyor ? planOnConveyor(trial).duration : plan(trial).duration;
+      requireSampleCount(duration, setup.sampling, root);
     } catch (const Error& e) {
       if (e.kind() == ErrorKind::BadInput) throw;
     }
-    if (setup.conveyor) return [setup](Output& out) mutable { solveOnConveyor(setup, out); };
-    return [setup](Output& out) mutable {
+    const bool quiet = context.quiet;
+    if (setup.conveyor) return [setup, quiet](Output& out) mutable { solveOnConveyor(setup, out, quiet); };
+    return [setup, quiet](Output& out) mutable {
       const JointPlan p = plan(setup);
       const Robot& robot = setup.robot;
       const int n = robot.dof();
@@ -386,6 +417,7 @@ ProblemKind planJointKind() {
       r["final"] = {{"time", smp.t[smp.size() - 1]}, {"q", toJson(qEnd)},
                     {"error", (qEnd - setup.input.via.back().q).norm()},
                     {"speed", smp.qd.row(smp.size() - 1).norm()}};
+      writeJointContinuity(out, setup, {smp.t, smp.q, smp.qd, smp.qdd}, quiet);
       out.addTable("trajectory.csv", jointTrajectoryTable({smp.t, smp.q, smp.qd, smp.qdd}));
       addJointPlots(out, robot.name, "trajectory.csv", n);
     };

@@ -1,6 +1,7 @@
 #include "trajkit/io/yaml_value.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -9,6 +10,8 @@
 
 #include "trajkit/core/parse_number.hpp"
 #include "trajkit/core/rotation.hpp"
+#include "trajkit/io/limits.hpp"
+#include "trajkit/io/untrusted_input.hpp"
 
 namespace trajkit::io {
 namespace {
@@ -25,14 +28,86 @@ std::string joinChoices(std::initializer_list<const char*> items) {
 std::string describe(const YAML::Node& n) {
   switch (n.Type()) {
     case YAML::NodeType::Null: return "nothing";
-    case YAML::NodeType::Scalar: return "'" + n.Scalar() + "'";
+    case YAML::NodeType::Scalar: return "'" + excerpt(n.Scalar()) + "'";
     case YAML::NodeType::Sequence: return "a list";
     case YAML::NodeType::Map: return "a map";
     default: return "an undefined value";
   }
 }
 
+/// Refuses nesting deeper than kMaxNestingDepth and more than kMaxYamlValues values (aliases
+/// counted where they are used), before any accessor recurses into the tree.
+void checkShape(const YAML::Node& n, int depth, long& count, const std::string& file) {
+  if (++count > limits::kMaxYamlValues)
+    throwBadInput("too many YAML values (more than " + std::to_string(limits::kMaxYamlValues) +
+                      ", aliases counted where they are used)",
+                  {file, n.Mark().line + 1, n.Mark().column + 1, ""});
+  if (depth > limits::kMaxNestingDepth)
+    throwBadInput("YAML nested deeper than " + std::to_string(limits::kMaxNestingDepth) + " levels",
+                  {file, n.Mark().line + 1, n.Mark().column + 1, ""});
+  if (n.IsSequence())
+    for (const YAML::Node& c : n) checkShape(c, depth + 1, count, file);
+  else if (n.IsMap())
+    for (const auto& kv : n) {
+      checkShape(kv.first, depth + 1, count, file);
+      checkShape(kv.second, depth + 1, count, file);
+    }
+}
+
+/// Length of the UTF-8 sequence starting at s[i], or 0 when it is invalid.
+std::size_t utf8Length(const std::string& s, std::size_t i) {
+  const auto c = static_cast<unsigned char>(s[i]);
+  const std::size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+  if (len == 0 || i + len > s.size()) return 0;
+  for (std::size_t k = 1; k < len; ++k)
+    if ((static_cast<unsigned char>(s[i + k]) >> 6) != 0x2) return 0;
+  return len;
+}
+
 }  // namespace
+
+std::string excerpt(const std::string& text, std::size_t max) {
+  std::string out;
+  std::size_t chars = 0;
+  for (std::size_t i = 0; i < text.size();) {
+    if (chars == max) return out + "…";
+    const std::size_t len = utf8Length(text, i);
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (len == 0 || (len == 1 && (c < 0x20 || c == 0x7F))) {
+      out += '?';
+      i += len == 0 ? 1 : len;
+    } else {
+      out.append(text, i, len);
+      i += len;
+    }
+    ++chars;
+  }
+  return out;
+}
+
+bool readFileBounded(const std::string& path, std::uintmax_t limit, std::string& text) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  text.clear();
+  char chunk[65536];
+  while (text.size() <= limit && in.read(chunk, sizeof chunk).gcount() > 0) {
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
+    if (!in) break;
+  }
+  return true;
+}
+
+std::string binaryContentProblem(const std::string& text) {
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t len = utf8Length(text, i);
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (len == 0) return "it is not UTF-8 text (a binary file?)";
+    if (len == 1 && ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F))
+      return "it contains control bytes (a binary file?)";
+    i += len;
+  }
+  return "";
+}
 
 std::string rotationProblem(const Mat3& r) {
   const double orth = (r.transpose() * r - Mat3::Identity()).norm();
@@ -53,8 +128,15 @@ Value Value::parse(const std::string& text, const std::string& file) {
   auto name = std::make_shared<const std::string>(file);
   try {
     YAML::Node root = YAML::Load(text);
+    // The top level is described by its type only: a text file that is not YAML keys (such
+    // as /etc/passwd) parses as one long scalar, which must not be echoed.
     if (!root.IsMap())
-      throwBadInput("expected a YAML map of keys at the top level, got " + describe(root), {file, 1, 1, ""});
+      throwBadInput("expected a YAML map of keys at the top level, got " +
+                        std::string(root.IsScalar() ? "plain text" : root.IsSequence() ? "a list" : "nothing") +
+                        " (not a trajkit problem or robot file?)",
+                    {file, 1, 1, ""});
+    long count = 0;
+    checkShape(root, 0, count, file);
     return Value(root, name, "", root.Mark());
   } catch (const YAML::Exception& e) {
     throwBadInput("YAML syntax error: " + e.msg, {file, e.mark.line + 1, e.mark.column + 1, ""});
@@ -62,11 +144,17 @@ Value Value::parse(const std::string& text, const std::string& file) {
 }
 
 Value Value::load(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throwBadInput("cannot read file (does it exist?)", {path, 0, 0, ""});
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return parse(buffer.str(), path);
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throwBadInput("is a directory, not a file", {path, 0, 0, ""});
+  std::string text;
+  if (!readFileBounded(path, limits::kMaxInputFileBytes, text)) throwBadInput("cannot read file (does it exist?)", {path, 0, 0, ""});
+  if (text.size() > limits::kMaxInputFileBytes)
+    throwBadInput("file larger than " + std::to_string(limits::kMaxInputFileBytes >> 20) +
+                      " MiB: not a problem or robot file",
+                  {path, 0, 0, ""});
+  const std::string binary = binaryContentProblem(text);
+  if (!binary.empty()) throwBadInput("not a problem or robot file: " + binary, {path, 0, 0, ""});
+  return parse(text, path);
 }
 
 SourceLocation Value::where() const {
@@ -96,8 +184,8 @@ void Value::allowKeys(const std::vector<std::string>& allowed) const {
       const YAML::Mark m = kv.first.Mark();
       std::string names;
       for (const std::string& a : allowed) names += (names.empty() ? "" : ", ") + a;
-      throwBadInput("unknown key '" + k + "' (expected one of: " + names + ")",
-                    {*file_, m.line + 1, m.column + 1, childKey(k)});
+      throwBadInput("unknown key '" + excerpt(k) + "' (expected one of: " + names + ")",
+                    {*file_, m.line + 1, m.column + 1, childKey(excerpt(k))});
     }
   }
 }
@@ -140,8 +228,8 @@ double Value::number() const {
   // Not yaml-cpp's as<double>: it accepts ".inf"/".nan", and trajkit inputs must be finite.
   const std::string& s = node_.Scalar();
   const ParsedNumber parsed = parseNumber(s);
-  if (parsed.status == NumberStatus::NotANumber) fail("expected a number, got '" + s + "'");
-  if (parsed.status == NumberStatus::NotFinite) fail("expected a finite number, got '" + s + "'");
+  if (parsed.status == NumberStatus::NotANumber) fail("expected a number, got '" + excerpt(s) + "'");
+  if (parsed.status == NumberStatus::NotFinite) fail("expected a finite number, got '" + excerpt(s) + "'");
   return parsed.value;
 }
 

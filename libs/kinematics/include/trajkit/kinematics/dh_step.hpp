@@ -25,7 +25,7 @@ namespace detail {
 /// scalars (ceres::Jet) use their own sin/cos, found by argument-dependent lookup.
 template <class S>
 inline void sinCos(const S& x, S& s, S& c) {
-#if defined(__GNUC__)
+#if defined(__GNUC__) && !defined(__clang__)  // clang has no __builtin_sincos
   if constexpr (std::is_same_v<S, double>) {
     __builtin_sincos(x, &s, &c);
     return;

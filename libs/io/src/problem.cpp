@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "kinds/kinds.hpp"
+#include "solve_session.hpp"
 #include "trajkit/core/error.hpp"
 #include "trajkit/io/robot_file.hpp"
 
@@ -97,6 +98,7 @@ SolveReport checkProblem(const std::filesystem::path& file) {
 SolveReport solveProblem(const std::filesystem::path& file, const SolveOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   Parsed p = parse(file, options.quiet);
+  SolveSession session(p.context.name, options.quiet);
   Output out;
   out.result()["problem"] = p.context.name;
   out.result()["kind"] = p.kind->name;
@@ -105,14 +107,17 @@ SolveReport solveProblem(const std::filesystem::path& file, const SolveOptions& 
   out.result()["timings"]["total_s"] = seconds;
   SolveReport report{p.context.name, p.kind->name,
                      options.out_dir.empty() ? std::filesystem::path("out") / p.context.name : options.out_dir, {}, seconds};
+  session.beginWriting();
   if (!out.failure().empty()) {
     // A reported failure (e.g. a planner's no_solution): result.json says why, nothing else is written.
     Output summary;
     summary.result() = out.result();
     summary.write(report.out_dir, false);
+    session.endWriting();
     throwNumerical(out.failure());
   }
   report.files = out.write(report.out_dir, options.plots);
+  session.endWriting();
   return report;
 }
 

@@ -87,12 +87,12 @@ SpaceSimulationResult simulate(const PlanarFreeFloating2Link& model, const Space
   Stage k1 = derivative(model, controller, 0, x, nz);
   record(0, k1);
   for (int step = 1; step <= o.steps; ++step) {
-    const double t = (step - 1) * h;
+    // stage times from the step index, so that the last stage is exactly at the duration
+    const double t = o.duration * (step - 1) / o.steps, tn = o.duration * step / o.steps;
     const Stage k2 = derivative(model, controller, t + h / 2, x + h / 2 * k1.xdot, nz);
     const Stage k3 = derivative(model, controller, t + h / 2, x + h / 2 * k2.xdot, nz);
-    const Stage k4 = derivative(model, controller, t + h, x + h * k3.xdot, nz);
+    const Stage k4 = derivative(model, controller, tn, x + h * k3.xdot, nz);
     x += h / 6 * (k1.xdot + 2 * k2.xdot + 2 * k3.xdot + k4.xdot);
-    const double tn = step * h;
     if (!x.allFinite()) {
       std::ostringstream s;
       s << "the simulation diverged at t = " << tn << " s (state not finite)";

@@ -18,6 +18,7 @@
 #include "trajkit/dynamics/energy.hpp"
 #include "trajkit/dynamics/forward_dynamics.hpp"
 #include "trajkit/dynamics/workspace.hpp"
+#include "trajkit/kinematics/jacobian.hpp"
 
 namespace trajkit {
 namespace {
@@ -37,9 +38,9 @@ std::string timeString(double t) {
 /// (remembered in `failure`), which the loop turns into a rejected step or NumericalFailure.
 class Plant {
  public:
-  Plant(const Robot& robot, const DynamicsOptions& options)
-      : robot_(robot), options_(options), n_(robot.dof()), ws_(robot),
-        q_(VecX::Zero(n_)), qd_(VecX::Zero(n_)), qdd_(VecX::Zero(n_)), tau(VecX::Zero(n_)) {}
+  Plant(const Robot& robot, const DynamicsOptions& options, const std::vector<ContactPlane>& environment)
+      : robot_(robot), options_(options), environment_(environment), n_(robot.dof()), ws_(robot), kin_(robot),
+        q_(VecX::Zero(n_)), qd_(VecX::Zero(n_)), qdd_(VecX::Zero(n_)), tau_total_(VecX::Zero(n_)), tau(VecX::Zero(n_)) {}
 
   void operator()(const State& x, State& dxdt, double /*t*/) {
     ++evaluations;
@@ -65,7 +66,18 @@ class Plant {
       return false;
     }
     try {
-      forwardDynamics(robot_, q_, qd_, tau, ws_, qdd_, options_);
+      if (environment_.empty()) {
+        forwardDynamics(robot_, q_, qd_, tau, ws_, qdd_, options_);
+      } else {
+        // Contact at the TCP (spec/40 §1.5): τ + J_vᵀ f_env.
+        const Frame T = computeForwardKinematics<double>(robot_, kin_, q_);
+        computeJacobian<double>(robot_, kin_, q_, JacobianFrame::World, kin_.J);
+        const Vec3 v = kin_.J.topRows<3>() * qd_;
+        f_env_ = trajkit::environmentForce(environment_, T.p, v);
+        tau_total_ = tau;
+        tau_total_.noalias() += kin_.J.topRows<3>().transpose() * f_env_;
+        forwardDynamics(robot_, q_, qd_, tau_total_, ws_, qdd_, options_);
+      }
     } catch (const Error& e) {
       failure = e.message();
       return false;
@@ -80,13 +92,18 @@ class Plant {
   const VecX& q() const { return q_; }
   const VecX& qd() const { return qd_; }
   const VecX& qdd() const { return qdd_; }
+  /// The environment's force on the robot at the last evaluated state.
+  const Vec3& environmentForce() const { return f_env_; }
 
  private:
   const Robot& robot_;
   DynamicsOptions options_;
+  std::vector<ContactPlane> environment_;
   int n_;
   DynamicsWorkspace ws_;
-  VecX q_, qd_, qdd_;
+  KinematicsData kin_;
+  VecX q_, qd_, qdd_, tau_total_;
+  Vec3 f_env_ = Vec3::Zero();
 
  public:
   VecX tau;              ///< the held torque
@@ -142,13 +159,14 @@ void checkOptions(const Robot& robot, const SimulationInput& in, const Simulatio
   }
   if (o.max_steps <= 0) throwBadInput("simulation: max_steps must be > 0");
   positive(o.divergence_limit, "divergence_limit");
+  validate(o.environment);
 }
 
 /// The run itself; one object so that the integrators share the log and the counters.
 class Run {
  public:
   Run(const Robot& robot, Controller& controller, const SimulationInput& in, const SimulationOptions& o)
-      : robot_(robot), controller_(controller), o_(o), n_(robot.dof()), plant_(robot, o.dynamics),
+      : robot_(robot), controller_(controller), o_(o), n_(robot.dof()), plant_(robot, o.dynamics, o.environment),
         limits_(torqueBounds(robot, o)), x_(2 * static_cast<std::size_t>(n_)), x_good_(x_.size()),
         q_(n_), qd_(n_) {
     t0_ = in.t0;
@@ -167,6 +185,7 @@ class Run {
     log_.qd.resize(rows, n_);
     log_.qdd.resize(rows, n_);
     log_.tau.resize(rows, n_);
+    if (!o.environment.empty()) log_.force.resize(rows, 3);
     if (o.log_energy) {
       log_.kinetic.resize(rows);
       log_.potential.resize(rows);
@@ -256,6 +275,7 @@ class Run {
     log_.qd.row(k_) = plant_.qd().transpose();
     log_.qdd.row(k_) = plant_.qdd().transpose();
     log_.tau.row(k_) = plant_.tau.transpose();
+    if (!o_.environment.empty()) log_.force.row(k_) = -plant_.environmentForce().transpose();
     if (o_.log_energy) {
       const double K = kineticEnergy<double>(robot_, plant_.q(), plant_.qd(), o_.dynamics);  // (3.14) + rotors
       const double P = potentialEnergy<double>(robot_, plant_.q(), o_.dynamics);  // (3.41)
@@ -386,6 +406,7 @@ class Run {
       log_.qd.conservativeResize(k_, n_);
       log_.qdd.conservativeResize(k_, n_);
       log_.tau.conservativeResize(k_, n_);
+      if (!o_.environment.empty()) log_.force.conservativeResize(k_, 3);
       if (o_.log_energy) {
         log_.kinetic.conservativeResize(k_);
         log_.potential.conservativeResize(k_);

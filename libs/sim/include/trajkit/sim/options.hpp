@@ -1,5 +1,8 @@
 #pragma once
 // Options of a closed-loop simulation (Ceres style: every field documented with its default).
+#include <vector>
+
+#include "trajkit/control/force_control.hpp"
 #include "trajkit/core/types.hpp"
 #include "trajkit/dynamics/options.hpp"
 
@@ -59,6 +62,10 @@ struct SimulationOptions {
 
   /// Which terms the plant (and the energy log) contains.
   DynamicsOptions dynamics;
+
+  /// Contact planes acting on the TCP (spec/40 §1.5): the plant gets + ^BJ_vᵀ f_env. Empty:
+  /// free space. The log then also holds the contact force.
+  std::vector<ContactPlane> environment;
 
   /// A state component |q_i| or |q̇_i| above this is divergence (NumericalFailure).
   double divergence_limit = 1e8;

@@ -26,6 +26,7 @@ struct SimulationLog {
   VecX kinetic;  ///< kinetic energy, J (only with log_energy; otherwise empty)
   VecX potential;///< potential energy, J (zero when gravity is switched off)
   VecX energy;   ///< kinetic + potential, J
+  MatX force;    ///< with an environment: the force the robot exerts on it (−f_env), samples × 3, N
 
   Eigen::Index size() const { return t.size(); }
 };

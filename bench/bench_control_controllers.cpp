@@ -1,0 +1,142 @@
+// The book's controllers (spec/40 §8, T-31, RT-1): evaluation time of one compute() per sample
+// for each controller type on the PUMA 560 (µs/call), and the closed-loop simulation speed
+// (simulated seconds per wall second) for a 10 s run at 1 kHz with RK4 at the control period.
+// No peer: the book's laws have no packaged implementation to compare with.
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <memory>
+
+#include "trajkit/control/force_control.hpp"
+#include "trajkit/control/joint_control.hpp"
+#include "trajkit/control/slotine_li.hpp"
+#include "trajkit/dynamics/regressor.hpp"
+#include "trajkit/io/robot_file.hpp"
+#include "trajkit/kinematics/forward.hpp"
+#include "trajkit/sim/simulate.hpp"
+
+namespace trajkit {
+namespace {
+
+const Robot& puma() {
+  static const Robot r = loadRobot("puma560");
+  return r;
+}
+
+VecX start() {
+  VecX q(6);
+  q << 0.1, -0.7, 1.4, 0.2, 0.6, -0.1;
+  return q;
+}
+
+Reference jointReference() {
+  const VecX q0 = start();
+  return Reference(6, [q0](double t, VecX& q, VecX& qd, VecX& qdd) {
+    for (int i = 0; i < 6; ++i) {
+      const double w = 0.5 + 0.1 * i;
+      q[i] = q0[i] + 0.2 * std::sin(w * t);
+      qd[i] = 0.2 * w * std::cos(w * t);
+      qdd[i] = -0.2 * w * w * std::sin(w * t);
+    }
+  }, 10);
+}
+
+Reference cartesianReference() {
+  const Vec3 p = forwardKinematics<double>(puma(), start()).p;
+  return Reference(6, [p](double t, VecX& x, VecX& xd, VecX& xdd) {
+    x << p.x() + 0.02 * std::sin(t), p.y(), p.z(), 0, 0, 0;
+    xd << 0.02 * std::cos(t), 0, 0, 0, 0, 0;
+    xdd << -0.02 * std::sin(t), 0, 0, 0, 0, 0;
+  }, 10);
+}
+
+TaskSpace task6() {
+  TaskSpace t;
+  t.rows = {0, 1, 2, 3, 4, 5};
+  t.R_a = forwardKinematics<double>(puma(), start()).R;
+  return t;
+}
+
+std::vector<ContactPlane> table() {
+  ContactPlane c;
+  c.normal = -Vec3::UnitZ();
+  c.point = forwardKinematics<double>(puma(), start()).p - Vec3(0, 0, 0.001);
+  c.stiffness = 2e4;
+  return {c};
+}
+
+std::unique_ptr<Controller> make(const std::string& type) {
+  const VecX six = VecX::Constant(6, 1.0);
+  if (type == "computed_torque") return std::make_unique<ComputedTorque>(puma(), jointReference(), 100 * six, 20 * six, VecX::Zero(6));
+  if (type == "joint_pid") return std::make_unique<JointPid>(puma(), jointReference(), 400 * six, 50 * six, 40 * six, true);
+  if (type == "slotine_li_joint") {
+    SlotineLiGains g;
+    g.Lambda = 10 * six;
+    g.KP = VecX::Zero(6);
+    g.KD = 20 * six;
+    g.Gamma = VecX::Constant(parameterCount(puma()), 1.0);
+    return std::make_unique<SlotineLiJoint>(puma(), jointReference(), g);
+  }
+  if (type == "impedance") return std::make_unique<Impedance>(puma(), task6(), cartesianReference(), 2000 * six, 100 * six);
+  HybridGains g;
+  g.S = six;
+  g.S[2] = 0;
+  g.KP = 400 * six;
+  g.KD = 40 * six;
+  g.KI = VecX::Zero(6);
+  g.KPF = 0.5 * six;
+  g.KIF = 20 * six;
+  g.lim = 50 * six;
+  g.Kvf = 100 * six;
+  g.F_a = VecX::Zero(6);
+  g.F_a[2] = -10;
+  return std::make_unique<HybridPositionForce>(puma(), task6(), cartesianReference(), g, table());
+}
+
+const char* kTypes[] = {"computed_torque", "joint_pid", "slotine_li_joint", "impedance", "hybrid"};
+
+// µs per compute() at a fixed state (time advancing by 1 ms per call).
+void BM_ControllerCompute(benchmark::State& state) {
+  std::unique_ptr<Controller> c = make(kTypes[state.range(0)]);
+  state.SetLabel(kTypes[state.range(0)]);
+  c->reset();
+  const VecX q = start(), qd = VecX::Constant(6, 0.1);
+  VecX tau = VecX::Zero(6);
+  double t = 0;
+  for (auto _ : state) {
+    c->compute(t, q, qd, tau);
+    benchmark::DoNotOptimize(tau.data());
+    t += 1e-3;
+  }
+}
+BENCHMARK(BM_ControllerCompute)->DenseRange(0, 4)->Unit(benchmark::kMicrosecond);
+
+// A 10 s closed loop at 1 kHz (RK4, one step per control period); counter sim_s_per_wall_s.
+void BM_ClosedLoop10s(benchmark::State& state) {
+  const std::string type = kTypes[state.range(0)];
+  state.SetLabel(type);
+  SimulationOptions o;
+  o.duration = 10;
+  o.integrator = Integrator::RK4;
+  o.control_period = 1e-3;
+  o.step = 1e-3;
+  if (type == "hybrid") o.environment = table();
+  SimulationInput in;
+  in.q0 = start();
+  in.qd0 = VecX::Zero(6);
+  double wall = 0;
+  for (auto _ : state) {
+    std::unique_ptr<Controller> c = make(type);
+    const auto t0 = std::chrono::steady_clock::now();
+    const SimulationResult r = simulate(puma(), *c, in, o);
+    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!r.ok()) state.SkipWithError(r.message.c_str());
+  }
+  state.counters["sim_s_per_wall_s"] = 10.0 * static_cast<double>(state.iterations()) / wall;
+}
+BENCHMARK(BM_ClosedLoop10s)->DenseRange(0, 4)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+}  // namespace
+}  // namespace trajkit
+
+BENCHMARK_MAIN();

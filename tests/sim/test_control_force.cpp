@@ -1,0 +1,132 @@
+// Implicit stiffness / impedance and hybrid position/force control against a wall
+// (spec/40 §3.4–3.5, §7.6 T-20…T-22): REF-ARM2 with gravity, wall x = 1.2 m (normal +x),
+// K_E = 5000 N/m, start at the TCP (1.15, 0.6).
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include "trajkit/core/error.hpp"
+
+#include "control_test_setup.hpp"
+#include "trajkit/control/force_control.hpp"
+#include "trajkit/dynamics/crba.hpp"
+#include "trajkit/kinematics/forward.hpp"
+
+namespace trajkit {
+namespace {
+
+struct Wall {
+  Robot arm = ctltest::refArm2();
+  TaskSpace task;
+  std::vector<ContactPlane> planes;
+  SimulationInput in;
+  Wall() {
+    task.rows = {0, 1};
+    ContactPlane c;
+    c.normal = Vec3::UnitX();
+    c.point = Vec3(1.2, 0, 0);
+    c.stiffness = 5000;
+    planes = {c};
+    in.q0 = Eigen::Vector2d(-0.384223, 1.730221);
+    in.qd0 = VecX::Zero(2);
+  }
+  SimulationOptions options(double duration, bool contact) const {
+    SimulationOptions o = ctltest::rk4(duration, 1e-3, 2e-4);
+    if (contact) o.environment = planes;
+    return o;
+  }
+};
+
+TEST(Force, StartPoseIsTheSpecsT20) {
+  const Wall w;
+  const Frame T = forwardKinematics<double>(w.arm, w.in.q0);
+  EXPECT_NEAR(T.p.x(), 1.15, 1e-6);
+  EXPECT_NEAR(T.p.y(), 0.6, 1e-6);
+}
+
+TEST(Force, EnvironmentForceIsUnilateral) {
+  const std::vector<ContactPlane> planes = Wall().planes;
+  EXPECT_EQ(environmentForce(planes, Vec3(1.1, 0, 0), Vec3(1, 0, 0)), Vec3::Zero());
+  EXPECT_NEAR(environmentForce(planes, Vec3(1.21, 0, 0), Vec3::Zero()).x(), -50, 1e-9);
+}
+
+// T-20: static contact x* = (K_p + K_E)⁻¹(K_p x_a + K_E x_E) = 1.2045455, F_x = 22.727273 N.
+TEST(Force, ImpedanceStaticContactT20) {
+  const Wall w;
+  Impedance c(w.arm, w.task, ctltest::constant(Eigen::Vector2d(1.25, 0.6), 3), VecX::Constant(2, 500), VecX::Constant(2, 50));
+  const SimulationResult r = simulate(w.arm, c, w.in, w.options(3, true));
+  ASSERT_TRUE(r.ok()) << r.message;
+  const Frame T = forwardKinematics<double>(w.arm, r.q_final);
+  EXPECT_NEAR(T.p.x(), 1.2045455, 1e-4 * 1.2);
+  EXPECT_NEAR(T.p.y(), 0.6, 1e-4);
+  const Eigen::Index last = r.log.size() - 1;
+  EXPECT_NEAR(r.log.force(last, 0), 22.727273, 1e-4 * 22.7);
+  EXPECT_NEAR(r.log.force(last, 1), 0, 1e-9);
+}
+
+// T-21: in free space V = ½q̇ᵀHq̇ + ½eᵀK_p e (6.62) is non-increasing (up to the sampling
+// error of the held torque) and x → x_a; an under-estimated gravity leaves an offset.
+TEST(Force, ImpedanceFreeSpaceLyapunovT21) {
+  const Wall w;
+  const Eigen::Vector2d xa(1.0, 0.8);
+  Impedance c(w.arm, w.task, ctltest::constant(xa, 3), VecX::Constant(2, 500), VecX::Constant(2, 50));
+  const SimulationResult r = simulate(w.arm, c, w.in, w.options(3, false));
+  ASSERT_TRUE(r.ok());
+  double maxInc = 0, Vprev = 0;
+  for (Eigen::Index k = 0; k < r.log.size(); ++k) {
+    const VecX q = r.log.q.row(k).transpose(), qd = r.log.qd.row(k).transpose();
+    const Vec3 p = forwardKinematics<double>(w.arm, q).p;
+    const Eigen::Vector2d e = xa - p.head<2>();
+    const double V = 0.5 * qd.dot(crba<double>(w.arm, q) * qd) + 0.5 * 500 * e.squaredNorm();
+    if (k) maxInc = std::max(maxInc, V - Vprev);
+    Vprev = V;
+  }
+  EXPECT_LE(maxInc, 1e-3);
+  EXPECT_LE((xa - forwardKinematics<double>(w.arm, r.q_final).p.head<2>()).norm(), 1e-6);
+
+  Robot light = w.arm;
+  light.gravity *= 0.9;  // ĥ_g = 0.9 g
+  Impedance c2(light, w.task, ctltest::constant(xa, 3), VecX::Constant(2, 500), VecX::Constant(2, 50));
+  const SimulationResult r2 = simulate(w.arm, c2, w.in, w.options(3, false));
+  EXPECT_GT((xa - forwardKinematics<double>(w.arm, r2.q_final).p.head<2>()).norm(), 1e-3);
+}
+
+// T-22: S = diag(0, 1): force 20 N along x against the wall, y tracks 0.6 + 0.05 sin t.
+TEST(Force, HybridPositionForceT22) {
+  const Wall w;
+  const Reference ref(2, [](double t, VecX& x, VecX& xd, VecX& xdd) {
+    x << 1.2, 0.6 + 0.05 * std::sin(t);
+    xd << 0, 0.05 * std::cos(t);
+    xdd << 0, -0.05 * std::sin(t);
+  }, 6);
+  HybridGains g;
+  g.S = Eigen::Vector2d(0, 1);
+  g.KP = VecX::Constant(2, 400);
+  g.KD = VecX::Constant(2, 40);
+  g.KI = VecX::Zero(2);
+  g.KPF = VecX::Constant(2, 0.5);
+  g.KIF = VecX::Constant(2, 20);
+  g.lim = VecX::Constant(2, 50);
+  g.Kvf = VecX::Constant(2, 50);
+  g.F_a = Eigen::Vector2d(20, 0);
+  HybridPositionForce c(w.arm, w.task, ref, g, w.planes);
+  const SimulationResult r = simulate(w.arm, c, w.in, w.options(6, true));
+  ASSERT_TRUE(r.ok()) << r.message;
+  const Eigen::Index last = r.log.size() - 1;
+  EXPECT_LE(std::abs(r.log.force(last, 0) - 20), 0.05);
+  const Frame T = forwardKinematics<double>(w.arm, r.q_final);
+  EXPECT_LE(std::abs(0.6 + 0.05 * std::sin(6.0) - T.p.y()), 1e-3);
+}
+
+TEST(Force, RejectsBadSetups) {
+  const Wall w;
+  const Reference ref = ctltest::constant(Eigen::Vector2d(1, 1), 1);
+  EXPECT_THROW(Impedance(w.arm, w.task, ref, VecX::Constant(3, 1), VecX::Constant(2, 1)), Error);
+  EXPECT_THROW(Impedance(w.arm, w.task, ctltest::constant(VecX::Zero(3), 1), VecX::Constant(2, 1), VecX::Constant(2, 1)), Error);
+  HybridGains g;
+  g.S = Eigen::Vector2d(0.5, 1);
+  EXPECT_THROW(HybridPositionForce(w.arm, w.task, ref, g, w.planes), Error);
+}
+
+}  // namespace
+}  // namespace trajkit

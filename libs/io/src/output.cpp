@@ -33,22 +33,35 @@ std::string quoted(const std::string& s) {
 bool drawPlot(const std::filesystem::path& dir, const Plot& plot, const Table& table) {
   const std::filesystem::path png = dir / plot.file;
   const std::filesystem::path tmp = dir / ("." + plot.file + ".tmp-" + uniqueSuffix());
+  // Distinct colours (no repeats up to 8 series, DESIGN.md plot conventions).
+  static const char* palette[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#17becf"};
+  const std::filesystem::path data = dir / plot.table;
+  auto series = [&](const std::vector<int>& cols, const std::vector<int>& colours, const std::vector<bool>& dashed) {
+    std::ostringstream s;
+    for (std::size_t k = 0; k < cols.size(); ++k) {
+      const int y = cols[k];
+      const int c = colours.empty() ? static_cast<int>(k) : colours[k];
+      s << (k ? ", " : "") << quoted(data.string()) << " every ::1 using " << plot.x_column + 1 << ":" << y + 1
+        << " with lines lw 2 lc rgb '" << palette[c % 8] << "'" << (!dashed.empty() && dashed[k] ? " dt 2" : "")
+        << " title " << quoted(table.header.at(y));
+    }
+    return s.str();
+  };
+  const bool two = !plot.lower_columns.empty();
   std::ostringstream script;
-  script << "set terminal png size 960,600 noenhanced\n"
+  script << "set terminal png size 960," << (two ? 800 : 600) << " noenhanced\n"
          << "set output " << quoted(tmp.string()) << "\n"
          << "set datafile separator ','\n"
-         << "set title " << quoted(plot.title) << "\n"
-         << "set xlabel " << quoted(plot.xlabel) << "\n"
+         << "set grid\nset key outside right\n";
+  if (two) script << "set multiplot layout 2,1 title " << quoted(plot.title) << "\n";
+  else script << "set title " << quoted(plot.title) << "\n";
+  script << "set xlabel " << quoted(plot.xlabel) << "\n"
          << "set ylabel " << quoted(plot.ylabel) << "\n"
-         << "set grid\nset key outside right\n"
-         << "plot ";
-  const std::filesystem::path data = dir / plot.table;
-  for (std::size_t k = 0; k < plot.y_columns.size(); ++k) {
-    const int y = plot.y_columns[k];
-    script << (k ? ", " : "") << quoted(data.string()) << " every ::1 using " << plot.x_column + 1 << ":" << y + 1
-           << " with lines lw 2 title " << quoted(table.header.at(y));
+         << "plot " << series(plot.y_columns, plot.colours, plot.dashed) << "\n";
+  if (two) {
+    script << "set ylabel " << quoted(plot.lower_ylabel) << "\n"
+           << "plot " << series(plot.lower_columns, {}, {}) << "\nunset multiplot\n";
   }
-  script << "\n";
   const std::filesystem::path scriptFile = dir / ("." + plot.file + ".gp-" + uniqueSuffix());
   writeFileAtomically(scriptFile, script.str());
   const std::string command = "gnuplot \"" + scriptFile.string() + "\" 2>/dev/null";

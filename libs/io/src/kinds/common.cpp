@@ -26,6 +26,9 @@ JointSamples readJointTrajectory(const Value& v, const ProblemContext& context, 
     };
     const int tc = t.column("t");
     if (tc < 0) csv->fail("the CSV file has no column 't'");
+    if (t.column("q" + std::to_string(dof + 1)) >= 0)
+      csv->fail("the CSV file has a column 'q" + std::to_string(dof + 1) + "': a trajectory of more joints than the robot's " +
+                std::to_string(dof));
     s.t = t.rows.col(tc);
     s.q = block("q");
     s.qd = block("qd");
@@ -85,6 +88,49 @@ DynamicsOptions readDynamicsTerms(const std::optional<Value>& v) {
 
 nlohmann::json toJson(const DynamicsOptions& o) {
   return {{"gravity", o.gravity}, {"armature", o.armature}, {"friction", o.friction}};
+}
+
+Plot trackingPlot(const std::string& file, const std::string& title, const std::string& table, const std::vector<int>& reference,
+                  const std::vector<int>& actual, const std::vector<int>& error, const std::string& ylabel,
+                  const std::string& error_ylabel) {
+  Plot p{file, title, table, 0, {}, "t [s]", ylabel};
+  for (std::size_t i = 0; i < actual.size(); ++i) {
+    p.y_columns.push_back(reference[i]);
+    p.colours.push_back(static_cast<int>(i));
+    p.dashed.push_back(true);
+    p.y_columns.push_back(actual[i]);
+    p.colours.push_back(static_cast<int>(i));
+    p.dashed.push_back(false);
+  }
+  p.lower_columns = error;
+  p.lower_ylabel = error_ylabel;
+  return p;
+}
+
+Plot seriesPlot(const std::string& file, const std::string& title, const std::string& table, const std::vector<int>& columns,
+                const std::string& ylabel) {
+  return Plot{file, title, table, 0, columns, "t [s]", ylabel};
+}
+
+void readIntegrator(const std::optional<Value>& v, SimulationOptions& o) {
+  if (!v) return;
+  v->allowKeys({"method", "step", "abs_tol", "rel_tol"});
+  if (auto m = v->find("method")) o.integrator = m->choice({"dormand_prince", "rk4"}) == "rk4" ? Integrator::RK4 : Integrator::DormandPrince;
+  if (auto x = v->find("step")) o.step = x->positive();
+  if (auto x = v->find("abs_tol")) o.abs_tol = x->positive();
+  if (auto x = v->find("rel_tol")) o.rel_tol = x->positive();
+}
+
+void readTorqueLimits(const std::optional<Value>& v, int dof, SimulationOptions& o) {
+  if (!v) return;
+  if (v->isScalar()) {
+    o.torque_limits = v->choice({"off", "robot"}) == "robot" ? TorqueLimitMode::FromRobot : TorqueLimitMode::Off;
+    return;
+  }
+  o.torque_limits = TorqueLimitMode::Explicit;
+  o.tau_max = v->vector(dof);
+  for (Eigen::Index i = 0; i < o.tau_max.size(); ++i)
+    if (!(o.tau_max[i] > 0)) v->fail("expected positive torque limits");
 }
 
 nlohmann::json columnStatistics(const MatX& m) {

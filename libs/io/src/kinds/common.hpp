@@ -4,7 +4,9 @@
 #include <vector>
 
 #include "trajkit/dynamics/options.hpp"
+#include "trajkit/io/output.hpp"
 #include "trajkit/io/problem.hpp"
+#include "trajkit/sim/options.hpp"
 
 namespace trajkit::io {
 
@@ -28,6 +30,20 @@ Table jointTrajectoryTable(const JointSamples& s, const std::vector<std::pair<st
 /// {gravity: bool, armature: bool, friction: bool}, each default true.
 DynamicsOptions readDynamicsTerms(const std::optional<Value>& v);
 nlohmann::json toJson(const DynamicsOptions& o);
+
+/// The tracking plot of DESIGN.md's conventions: reference (dashed) and actual (solid) in the
+/// same colour per coordinate, the error (reference − actual) on its own panel below.
+Plot trackingPlot(const std::string& file, const std::string& title, const std::string& table, const std::vector<int>& reference,
+                  const std::vector<int>& actual, const std::vector<int>& error, const std::string& ylabel,
+                  const std::string& error_ylabel);
+/// A plain time plot, one colour per column.
+Plot seriesPlot(const std::string& file, const std::string& title, const std::string& table, const std::vector<int>& columns,
+                const std::string& ylabel);
+
+/// integrator: {method: dormand_prince | rk4, step, abs_tol, rel_tol} into `o` (absent keys keep o's values).
+void readIntegrator(const std::optional<Value>& v, SimulationOptions& o);
+/// torque_limits: off | robot | [tau1_max, ...] (each > 0) into `o`.
+void readTorqueLimits(const std::optional<Value>& v, int dof, SimulationOptions& o);
 
 /// Per-column max |x| and root-mean-square of a samples × joints matrix.
 nlohmann::json columnStatistics(const MatX& m);

@@ -138,21 +138,27 @@ ProblemKind designRobotServoKind() {
       const std::vector<LqgServoSample>& first = sum.first_run_log;
       Table t;
       t.header.push_back("t");
-      for (const char* p : {"q", "qd", "tau", "qhat"})
+      for (const char* p : {"q", "qd", "tau", "qhat", "q_ref", "e"})
         for (const std::string& c : jointColumns(p, n)) t.header.push_back(c);
-      t.rows.resize(static_cast<Eigen::Index>(first.size()), 1 + 4 * n);
+      t.rows.resize(static_cast<Eigen::Index>(first.size()), 1 + 6 * n);
       for (std::size_t k = 0; k < first.size(); ++k) {
         const LqgServoSample& s = first[k];
-        t.rows.row(static_cast<Eigen::Index>(k)) << s.t, s.q.transpose(), s.qd.transpose(), s.tau.transpose(), s.qhat.transpose();
+        t.rows.row(static_cast<Eigen::Index>(k)) << s.t, s.q.transpose(), s.qd.transpose(), s.tau.transpose(), s.qhat.transpose(),
+            d->q0.transpose(), (d->q0 - s.q).transpose();
       }
       out.addTable("servo.csv", t);
-      Plot q{"q.png", robot.name + ": LQG servo, joint positions q and estimates qhat (Monte Carlo run 1)", "servo.csv", 0, {}, "t [s]", "q [rad | m]"};
-      Plot tau{"tau.png", robot.name + ": LQG servo, joint torques", "servo.csv", 0, {}, "t [s]", "tau [N m | N]"};
+      std::vector<int> ref, act, err, tauCols, qhat;
       for (int i = 0; i < n; ++i) {
-        q.y_columns.push_back(1 + i);
-        q.y_columns.push_back(1 + 3 * n + i);
-        tau.y_columns.push_back(1 + 2 * n + i);
+        act.push_back(1 + i);
+        tauCols.push_back(1 + 2 * n + i);
+        qhat.push_back(1 + 3 * n + i);
+        ref.push_back(1 + 4 * n + i);
+        err.push_back(1 + 5 * n + i);
       }
+      const Plot q = trackingPlot("q.png", robot.name + ": LQG servo (Monte Carlo run 1), set point (dashed) and q (solid)", "servo.csv",
+                                  ref, act, err, "q [rad | m]", "q_ref - q [rad | m]");
+      const Plot tau = seriesPlot("tau.png", robot.name + ": LQG servo, joint torques", "servo.csv", tauCols, "tau [N m | N]");
+      out.addPlot(seriesPlot("qhat.png", robot.name + ": LQG servo, Kalman estimates qhat", "servo.csv", qhat, "qhat [rad | m]"));
       out.addPlot(q);
       out.addPlot(tau);
     };

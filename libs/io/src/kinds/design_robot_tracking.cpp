@@ -150,22 +150,30 @@ ProblemKind designRobotTrackingKind() {
 
       Table t;
       t.header.push_back("t");
-      for (const char* p : {"q_ref", "q", "tau_ff", "tau"})
+      for (const char* p : {"q_ref", "q", "tau_ff", "tau", "e"})
         for (const std::string& c : jointColumns(p, n)) t.header.push_back(c);
-      t.rows.resize(N, 1 + 4 * n);
+      t.rows.resize(N, 1 + 5 * n);
       for (int k = 0; k < N; ++k) {
         const LqTrackingSample& s = perturbed.log[static_cast<std::size_t>(k)];
         t.rows.row(k) << s.t, d->q_ref.row(k), d->q_ref.row(k) + s.error.head(n).transpose(), d->tau_ff.row(k),
-            s.tau.transpose();
+            s.tau.transpose(), -s.error.head(n).transpose();
       }
       out.addTable("tracking.csv", t);
-      Plot q{"q.png", robot.name + ": LQ tracking from the perturbed start, q_ref and q", "tracking.csv", 0, {}, "t [s]", "q [rad | m]"};
-      Plot tau{"tau.png", robot.name + ": LQ tracking, feedforward and applied torques", "tracking.csv", 0, {}, "t [s]", "tau [N m | N]"};
+      std::vector<int> ref, act, err, tauCols;
       for (int i = 0; i < n; ++i) {
-        q.y_columns.push_back(1 + i);
-        q.y_columns.push_back(1 + n + i);
-        tau.y_columns.push_back(1 + 2 * n + i);
-        tau.y_columns.push_back(1 + 3 * n + i);
+        ref.push_back(1 + i);
+        act.push_back(1 + n + i);
+        err.push_back(1 + 4 * n + i);
+      }
+      const Plot q = trackingPlot("q.png", robot.name + ": LQ tracking from the perturbed start, q_ref (dashed) and q (solid)",
+                                  "tracking.csv", ref, act, err, "q [rad | m]", "q_ref - q [rad | m]");
+      // Feedforward dashed, applied solid, in the joint's colour.
+      Plot tau = trackingPlot("tau.png", robot.name + ": LQ tracking, feedforward (dashed) and applied (solid) torques", "tracking.csv",
+                              {}, {}, {}, "tau [N m | N]", "");
+      for (int i = 0; i < n; ++i) {
+        tau.y_columns.insert(tau.y_columns.end(), {1 + 2 * n + i, 1 + 3 * n + i});
+        tau.colours.insert(tau.colours.end(), {i, i});
+        tau.dashed.insert(tau.dashed.end(), {true, false});
       }
       out.addPlot(q);
       out.addPlot(tau);

@@ -73,26 +73,11 @@ ControllerFactory readInput(const Value& v, const ProblemContext& context, const
 SimulationOptions readOptions(const Value& root, const Robot& robot) {
   SimulationOptions o;
   o.duration = root.at("duration", "the simulated time in s").positive();
-  if (auto i = root.find("integrator")) {
-    i->allowKeys({"method", "step", "abs_tol", "rel_tol"});
-    if (auto m = i->find("method")) o.integrator = m->choice({"dormand_prince", "rk4"}) == "rk4" ? Integrator::RK4 : Integrator::DormandPrince;
-    if (auto x = i->find("step")) o.step = x->positive();
-    if (auto x = i->find("abs_tol")) o.abs_tol = x->positive();
-    if (auto x = i->find("rel_tol")) o.rel_tol = x->positive();
-  }
+  readIntegrator(root.find("integrator"), o);
   if (auto x = root.find("control_period")) o.control_period = x->positive();
   if (auto x = root.find("log_period")) o.log_period = x->positive();
   if (auto x = root.find("log_energy")) o.log_energy = x->boolean();
-  if (auto x = root.find("torque_limits")) {
-    if (x->isScalar()) {
-      o.torque_limits = x->choice({"off", "robot"}) == "robot" ? TorqueLimitMode::FromRobot : TorqueLimitMode::Off;
-    } else {
-      o.torque_limits = TorqueLimitMode::Explicit;
-      o.tau_max = x->vector(robot.dof());
-      for (Eigen::Index i = 0; i < o.tau_max.size(); ++i)
-        if (!(o.tau_max[i] > 0)) x->fail("expected positive torque limits");
-    }
-  }
+  readTorqueLimits(root.find("torque_limits"), robot.dof(), o);
   o.dynamics = readDynamicsTerms(root.find("terms"));
   return o;
 }

@@ -21,6 +21,7 @@ ProblemKind designDecoupleKind();
 ProblemKind designPidKind();
 ProblemKind designRobotServoKind();
 ProblemKind designRobotTrackingKind();
+ProblemKind controlSimulateKind();
 
 /// The registry, in listing order (problem_kinds.cpp).
 std::vector<ProblemKind> allProblemKinds();

@@ -19,6 +19,7 @@ std::vector<ProblemKind> allProblemKinds() {
       designPidKind(),
       designRobotServoKind(),
       designRobotTrackingKind(),
+      controlSimulateKind(),
   };
 }
 

@@ -14,6 +14,9 @@
 namespace trajkit::io {
 
 /// A line plot drawn by gnuplot from one of the output tables (PNG), when gnuplot is present.
+/// Plot conventions (DESIGN.md): a distinct colour per series from a palette with no repeats up
+/// to 8 series; `colours`/`dashed` override that per y column (a reference drawn dashed in its
+/// joint's colour), and `lower_columns` adds a second panel below (the tracking error).
 struct Plot {
   std::string file;                ///< e.g. "q.png"
   std::string title;
@@ -22,6 +25,10 @@ struct Plot {
   std::vector<int> y_columns;      ///< 0-based column indices
   std::string xlabel = "t [s]";
   std::string ylabel;
+  std::vector<int> colours = {};        ///< palette index per y column (empty: the k-th column gets colour k)
+  std::vector<bool> dashed = {};        ///< per y column (empty: all solid)
+  std::vector<int> lower_columns = {};  ///< a lower panel of these columns (colour k for the k-th), solid
+  std::string lower_ylabel = {};
 };
 
 class Output {

@@ -23,6 +23,7 @@ ProblemKind designPidKind();
 ProblemKind designRobotServoKind();
 ProblemKind designRobotTrackingKind();
 ProblemKind optimizePathTimingKind();
+ProblemKind controlSimulateKind();
 
 /// The registry, in listing order (problem_kinds.cpp).
 std::vector<ProblemKind> allProblemKinds();

@@ -21,6 +21,7 @@ std::vector<ProblemKind> allProblemKinds() {
       designRobotServoKind(),
       designRobotTrackingKind(),
       optimizePathTimingKind(),
+      controlSimulateKind(),
   };
 }
 

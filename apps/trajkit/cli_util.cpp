@@ -6,6 +6,7 @@
 #include "trajkit/core/error.hpp"
 #include "trajkit/core/parse_number.hpp"
 #include "trajkit/io/robot_file.hpp"
+#include "trajkit/io/urdf.hpp"
 
 namespace trajkit::cli {
 
@@ -27,7 +28,15 @@ VecX parseNumberList(const std::string& text, const std::string& option, int n, 
   return Eigen::Map<const VecX>(values.data(), static_cast<Eigen::Index>(values.size()));
 }
 
-Robot robotArgument(const std::string& nameOrPath) { return loadRobot(nameOrPath); }
+UrdfChainOptions& urdfChainArguments() {
+  static UrdfChainOptions chain;
+  return chain;
+}
+
+Robot robotArgument(const std::string& nameOrPath) {
+  if (isUrdfPath(nameOrPath)) return loadUrdfRobot(nameOrPath, urdfChainArguments());
+  return loadRobot(nameOrPath);
+}
 
 void printJson(const std::string& jsonText) { std::cout << jsonText << "\n"; }
 

@@ -21,7 +21,7 @@ struct DynamicsArgs {
 };
 
 void addRobotAndQ(CLI::App* cmd, DynamicsArgs& a) {
-  cmd->add_option("ROBOT", a.robot, "catalogue name (see `trajkit robots`), a+b, or a robot file")->required();
+  cmd->add_option("ROBOT", a.robot, "catalogue name (see `trajkit robots`), a+b, a robot file or a .urdf file")->required();
   cmd->add_option("--q", a.q, "joint positions q1,...,qn (rad or m)")->required();
   cmd->add_flag("--deg", a.deg, "revolute entries of --q, --qd, --qdd are in degrees (per second, per second²)");
   cmd->add_flag("--json", a.json, "print one JSON object on stdout");

@@ -24,7 +24,7 @@ struct KinematicsArgs {
 };
 
 void addCommonOptions(CLI::App* cmd, KinematicsArgs& a) {
-  cmd->add_option("ROBOT", a.robot, "catalogue name (see `trajkit robots`), a+b, or a robot file")->required();
+  cmd->add_option("ROBOT", a.robot, "catalogue name (see `trajkit robots`), a+b, a robot file or a .urdf file")->required();
   cmd->add_option("--q", a.q, "joint values q1,...,qn (rad or m)")->required();
   cmd->add_flag("--deg", a.deg, "angles of revolute joints in --q are in degrees");
   cmd->add_flag("--json", a.json, "print one JSON object on stdout");
@@ -75,7 +75,7 @@ void addKinematicsCommands(CLI::App& app) {
   };
   auto ik = std::make_shared<IkArgs>();
   cmd = app.add_subcommand("ik", "Inverse geometry: every branch that reaches the tool frame T");
-  cmd->add_option("ROBOT", ik->robot, "catalogue name (see `trajkit robots`), a+b, or a robot file")->required();
+  cmd->add_option("ROBOT", ik->robot, "catalogue name (see `trajkit robots`), a+b, a robot file or a .urdf file")->required();
   cmd->add_option("--T", ik->T, "target tool frame in the base frame, rows of [R p]: r11,r12,r13,px,r21,r22,r23,py,r31,r32,r33,pz")
       ->required();
   cmd->add_option("--seed", ik->seed, "start q1,...,qn (rad/m) for the numeric solver (robots without a closed form)");

@@ -12,10 +12,16 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "trajkit " TRAJKIT_VERSION);
   app.require_subcommand(1);
   app.fallthrough();
+  app.add_option("--base-link", trajkit::cli::urdfChainArguments().base_link,
+                 "URDF ROBOT: the link the chain starts at (default: the root)");
+  app.add_option("--tip-link", trajkit::cli::urdfChainArguments().tip_link,
+                 "URDF ROBOT: the link the chain ends at (default: the single leaf)");
   trajkit::cli::addProblemCommands(app);
   trajkit::cli::addRobotsCommand(app);
   trajkit::cli::addKinematicsCommands(app);
   trajkit::cli::addDynamicsCommands(app);
+  trajkit::cli::addFloatingDynamicsCommand(app);
+  trajkit::cli::addBatchCommands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

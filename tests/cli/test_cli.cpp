@@ -19,7 +19,7 @@ TEST(Cli, VersionAndHelp) {
   EXPECT_EQ(v.exit_code, 0);
   EXPECT_EQ(v.out.rfind("trajkit ", 0), 0u) << v.out;
   for (const char* sub : {"solve", "check", "kinds", "robots", "fk", "jacobian", "ik", "joint-rates", "inverse-dynamics",
-                          "inertia", "forward-dynamics"}) {
+                          "inertia", "forward-dynamics", "floating-dynamics"}) {
     const CommandResult h = runTrajkit(std::string(sub) + " --help");
     EXPECT_EQ(h.exit_code, 0) << sub;
     EXPECT_NE(h.out.find("Usage"), std::string::npos) << sub << ": " << h.out;
@@ -31,11 +31,54 @@ TEST(Cli, NoSubcommandOrBadOptionIsBadInput) {
   EXPECT_EQ(runTrajkit("fk puma560 --q 1,2,3,4,5,6 --bogus").exit_code, 2);
 }
 
+TEST(Cli, FloatingDynamicsOfTheSpaceRobotAtS2) {
+  // spec/60 §3, state S2 (values to 10 significant digits)
+  const nlohmann::json j = jsonOf(runTrajkit("floating-dynamics space_robot --q 0.3,-0.7,1.2 --qd 0.5,-1.0,2.0 --json"));
+  ASSERT_EQ(j["M"].size(), 3u);
+  EXPECT_NEAR(j["M"][0][0].get<double>(), 23.79743048, 5e-9);
+  EXPECT_NEAR(j["M"][0][1].get<double>(), 8.448811806, 1e-9);
+  EXPECT_NEAR(j["M"][1][2].get<double>(), 1.437841245, 1e-9);
+  EXPECT_NEAR(j["M"][2][1].get<double>(), 1.437841245, 1e-9);
+  EXPECT_NEAR(j["C"][0].get<double>(), -2.438411374, 1e-9);
+  EXPECT_NEAR(j["C"][1].get<double>(), -3.506539839, 1e-9);
+  EXPECT_NEAR(j["C"][2].get<double>(), 0.3048014218, 1e-9);
+  EXPECT_NEAR(j["T"].get<double>(), 3.355247242, 1e-9);
+  EXPECT_NEAR(j["momentum"].get<double>(), 8.878066510, 1e-9);
+  EXPECT_NEAR(j["ee"][0].get<double>(), 2.075917865, 1e-9);
+  EXPECT_NEAR(j["ee"][1].get<double>(), 0.9708081233, 1e-9);
+  EXPECT_FALSE(j.contains("qdd"));
+}
+
+TEST(Cli, FloatingDynamicsForwardDynamicsAtS1) {
+  const nlohmann::json j = jsonOf(runTrajkit("floating-dynamics space_robot --q 0,0,0 --qd 0.1,0.2,0.3 --u 1,-0.5 --json"));
+  EXPECT_NEAR(j["qdd"][0].get<double>(), -0.3692153439, 1e-9);
+  EXPECT_NEAR(j["qdd"][1].get<double>(), 1.937747048, 1e-9);
+  EXPECT_NEAR(j["qdd"][2].get<double>(), -3.866464784, 1e-9);
+}
+
+TEST(Cli, FloatingDynamicsBadInput) {
+  CommandResult r = runTrajkit("floating-dynamics space_robot --q 0,0 --json");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--q"), std::string::npos) << r.err;
+  r = runTrajkit("floating-dynamics space_robot --q 0,0,0 --u 1,2,3");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--u"), std::string::npos) << r.err;
+  r = runTrajkit("floating-dynamics puma560 --q 0,0,0");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("serial-chain"), std::string::npos) << r.err;
+  r = runTrajkit("inertia space_robot --q 0,0,0");  // the serial commands say where it belongs
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("floating-base robot"), std::string::npos) << r.err;
+}
+
 TEST(Cli, RobotsListsTheCatalogue) {
   const nlohmann::json j = jsonOf(runTrajkit("robots --json"));
   bool puma = false;
   for (const auto& r : j["robots"]) puma = puma || (r["name"] == "puma560" && r["dof"] == 6);
   EXPECT_TRUE(puma);
+  bool space = false;
+  for (const auto& r : j["robots"]) space = space || (r["name"] == "space_robot" && r["dof"] == 3 && r["type"] == "floating_base");
+  EXPECT_TRUE(space);
 }
 
 TEST(Cli, FkOfPuma560AtZero) {

@@ -7,6 +7,7 @@
 #include "solve_session.hpp"
 #include "trajkit/core/error.hpp"
 #include "trajkit/io/robot_file.hpp"
+#include "trajkit/io/urdf.hpp"
 
 namespace trajkit::io {
 
@@ -17,6 +18,20 @@ std::filesystem::path ProblemContext::resolve(const std::string& path) const {
 
 Robot ProblemContext::robot(const Value& root) const {
   const Value v = root.at("robot", "a catalogue robot name (see `trajkit robots`), a robot file or a robot map");
+  if (v.isMap() && v.has("urdf")) {  // {urdf: FILE, base_link: ..., tip_link: ...}
+    v.allowKeys({"urdf", "base_link", "tip_link"});
+    const Value file = v.at("urdf", "a URDF file");
+    UrdfChainOptions chain;
+    if (auto b = v.find("base_link")) chain.base_link = b->string();
+    if (auto t = v.find("tip_link")) chain.tip_link = t->string();
+    const std::filesystem::path path = resolve(file.string());
+    if (!std::filesystem::exists(path)) file.fail("cannot read URDF file '" + path.string() + "'");
+    try {
+      return loadUrdfRobot(path.string(), chain);
+    } catch (const Error& e) {
+      v.fail(e.message());
+    }
+  }
   if (v.isMap()) return parseRobot(v);
   const std::string name = v.string();
   // A catalogue name wins; anything else is a file relative to the problem file.

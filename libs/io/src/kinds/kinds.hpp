@@ -24,6 +24,10 @@ ProblemKind designRobotServoKind();
 ProblemKind designRobotTrackingKind();
 ProblemKind optimizePathTimingKind();
 ProblemKind controlSimulateKind();
+ProblemKind underactuatedSimulateKind();
+ProblemKind underactuatedRelativeDegreeKind();
+ProblemKind identifyExcitationKind();
+ProblemKind identifyParametersKind();
 
 /// The registry, in listing order (problem_kinds.cpp).
 std::vector<ProblemKind> allProblemKinds();

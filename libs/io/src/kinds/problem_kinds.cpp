@@ -22,6 +22,10 @@ std::vector<ProblemKind> allProblemKinds() {
       designRobotTrackingKind(),
       optimizePathTimingKind(),
       controlSimulateKind(),
+      underactuatedSimulateKind(),
+      underactuatedRelativeDegreeKind(),
+      identifyExcitationKind(),
+      identifyParametersKind(),
   };
 }
 

@@ -149,6 +149,10 @@ std::string stem(const std::string& path) { return std::filesystem::path(path).s
 }  // namespace
 
 Robot parseRobot(const io::Value& v) {
+  if (auto f = v.find("floating_base"))
+    f->fail("'" + (v.has("name") ? v.at("name", "").string() : stem(v.file())) +
+            "' is a floating-base robot (floating_base:), not a serial chain: use it with the underactuated.* kinds "
+            "or `trajkit floating-dynamics`");
   v.allowKeys({"name", "description", "chain", "joints", "base", "tool", "gravity", "ik_family", "geometry"});
   Robot robot;
   if (v.has("chain") == v.has("joints"))
@@ -224,11 +228,27 @@ bool isCatalogueName(const std::string& name) {
   return false;
 }
 
+bool isFloatingBaseText(const std::string& text, const std::string& file) {
+  return io::Value::parse(text, file).has("floating_base");
+}
+
 std::vector<CatalogueEntry> catalogue() {
   std::vector<CatalogueEntry> out;
   for (const io::CatalogueFile& f : io::catalogueFiles()) {
+    if (isFloatingBaseText(f.text, "data/robots/" + f.name + ".yaml")) continue;
     const Robot r = parseRobot(f.text, "data/robots/" + f.name + ".yaml");
     out.push_back({f.name, r.description, r.dof()});
+  }
+  return out;
+}
+
+std::vector<CatalogueEntry> floatingBaseCatalogue() {
+  std::vector<CatalogueEntry> out;
+  for (const io::CatalogueFile& f : io::catalogueFiles()) {
+    const io::Value v = io::Value::parse(f.text, "data/robots/" + f.name + ".yaml");
+    if (!v.has("floating_base")) continue;
+    // planar_free_floating_2link: base angle + two joints
+    out.push_back({f.name, v.has("description") ? v.at("description", "").string() : std::string(), 3});
   }
   return out;
 }

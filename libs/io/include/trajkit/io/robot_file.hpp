@@ -31,8 +31,14 @@ Robot parseRobot(const std::string& yamlText, const std::string& file);
 /// Parses a robot from an already-read YAML value (a robot file, or a problem file's `robot:` map).
 Robot parseRobot(const io::Value& value);
 
-/// Every catalogue robot, parsed (for listings; parses all robot files).
+/// Every serial-chain catalogue robot, parsed (for listings; parses all robot files). The
+/// floating-base entries (floating_base: form, e.g. space_robot) are listed by
+/// floatingBaseCatalogue(); loadRobot rejects them with a message that says where they belong.
 std::vector<CatalogueEntry> catalogue();
+/// The catalogue robots in the floating_base: form (dof = the reduced coordinates).
+std::vector<CatalogueEntry> floatingBaseCatalogue();
+/// Whether YAML text is a floating_base: robot file.
+bool isFloatingBaseText(const std::string& text, const std::string& file);
 /// Whether `name` is a catalogue robot, without parsing any robot file.
 bool isCatalogueName(const std::string& name);
 

@@ -1,0 +1,7 @@
+# exit: 2
+# error: TBD
+kind: identify.parameters
+robot: planar2r_ident
+parameters:
+  data: {file: identify_data/nan_cell.csv}
+  estimators: [wls]

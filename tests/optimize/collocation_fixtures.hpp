@@ -10,7 +10,7 @@ inline Robot doubleIntegrator() {
   return parseRobot(R"(name: double_integrator
 joints:
   - dh: {theta: 0, d: 0, a: 0, alpha: 0}
-    link: {mass: 1, com: [0, 0, 0], inertia: [0, 0, 1]}
+    link: {mass: 1, com: [0, 0, 0], inertia: [0.5, 0.5, 1]}
 )", "double_integrator.yaml");
 }
 

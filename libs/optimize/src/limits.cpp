@@ -72,6 +72,7 @@ void validate(const JointLimits& l, int n) {
   checkSize(l.tau_max, n, "tau_max");
   checkPositive(l.qd_max, "qd_max");
   checkPositive(l.qdd_max, "qdd_max");
+  checkPositive(l.tau_max, "tau_max");
   for (int i = 0; i < n; ++i) {
     if (!(l.q_min[i] < l.q_max[i]))
       throwBadInput("limits: joint " + std::to_string(i + 1) + " has q_min = " + number(l.q_min[i]) +

@@ -23,7 +23,7 @@ JointLimits unlimited(int n);
 /// The robot file's limits (DHJoint::limits), with tau_min = −tau_max.
 JointLimits fromRobot(const Robot& robot);
 
-/// Checks sizes (all n), q_min < q_max, qd_max > 0, qdd_max > 0, tau_min < tau_max, no NaN.
+/// Checks sizes (all n), q_min < q_max, qd_max > 0, qdd_max > 0, tau_max > 0, tau_min < tau_max, no NaN.
 /// Throws BadInput naming the limit and the joint (1-based), e.g. "limits.tau_max: joint 2
 /// is -3; expected a positive number or null".
 void validate(const JointLimits& limits, int n);

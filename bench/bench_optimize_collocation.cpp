@@ -1,0 +1,76 @@
+// spec/70 §O8.1 case C1: Puma 560 minimum time with torque and velocity limits, trapezoidal
+// collocation, ID form with torque variables, ρ_τ = 1e-2 (normalised), L-BFGS, the planner's
+// initial guess with Hollerbach scaling; N = 50, 100, 200. Reported per run: wall time of the
+// solve (the benchmark time), Ipopt iterations, time per Jacobian evaluation, the optimum T.
+// The answer is checked against §O7 R-M1 first (see the tolerance below): a fast wrong answer fails.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "trajkit/io/robot_file.hpp"
+#include "trajkit/optimize/trajectory_optimizer.hpp"
+
+namespace {
+
+using namespace trajkit;
+using namespace trajkit::optimize;
+
+CollocationProblem pumaC1(const Robot& robot, int N) {
+  CollocationProblem p;
+  p.robot = &robot;
+  p.limits = unlimited(6);
+  p.limits.qd_max << 3, 3, 3, 6, 6, 6;
+  p.limits.tau_max << 97.6, 186.4, 89.4, 24.2, 20.1, 21.3;
+  p.limits.tau_min = -p.limits.tau_max;
+  const double pi = std::acos(-1.0);
+  VecX qa(6), qb(6);
+  qa << -pi / 3, -pi / 6, pi / 6, -pi / 4, pi / 4, -pi / 2;
+  qb << pi / 3, pi / 6, -pi / 3, pi / 4, -pi / 4, pi / 2;
+  p.start = {qa, VecX::Zero(6), std::nullopt};
+  p.goal = {qb, VecX::Zero(6), std::nullopt};
+  p.dynamics.friction = false;
+  p.objective.time = 1;
+  p.objective.reg_torque = 1e-2;
+  p.intervals = N;
+  return p;
+}
+
+double expectedT(int N) { return N == 50 ? 0.8001954 : N == 100 ? 0.7995960 : 0.7994033; }
+
+void BM_PumaMinTimeC1(benchmark::State& state) {
+  const int N = static_cast<int>(state.range(0));
+  const Robot robot = loadRobot("puma560");
+  const CollocationProblem p = pumaC1(robot, N);
+  checkWellPosed(p);
+  InitialGuess g = fromPlanner(p, BlendKind::Quartic);
+  g = scaleTime(g, hollerbachScale(robot, p.dynamics, g, p.limits));
+  SolveSummary summary;
+  double T = 0;
+  for (auto _ : state) {
+    const CollocationResult r = solveTrajectory(p, SolverOptions{}, g);
+    summary = r.summary;
+    T = r.phase_durations.empty() ? 0.0 : r.phase_durations[0];
+    benchmark::DoNotOptimize(T);
+  }
+  // trajkit's Puma 560 includes the rotors' gyroscopic terms; the spec's prototype values
+  // (expectedT) differ from trajkit's by up to 6e-5 relative at ρ = 1e-2 (measured), so the
+  // check is 1e-3 relative: it catches a wrong optimum, not the model difference.
+  if (summary.status != Status::Optimal || std::abs(T - expectedT(N)) > 1e-3 * expectedT(N)) {
+    state.SkipWithError("wrong answer");
+    std::fprintf(stderr, "N = %d: status %s, T = %.9f (expected %.7f)\n", N, std::string(name(summary.status)).c_str(), T,
+                 expectedT(N));
+    return;
+  }
+  state.counters["iterations"] = summary.iterations;
+  state.counters["T_s"] = T;
+  state.counters["jac_evals"] = summary.evals.jac_g;
+  state.counters["jac_eval_us"] = 1e6 * summary.jac_time / std::max(1, summary.evals.jac_g);
+  state.counters["eval_share"] = summary.eval_time / summary.wall_time;
+}
+BENCHMARK(BM_PumaMinTimeC1)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -2,6 +2,8 @@
 
 namespace trajkit::io {
 
+ProblemKind optimizeTrajectoryKind();  // optimize_trajectory.cpp
+
 std::vector<ProblemKind> allProblemKinds() {
   return {
       kinematicsFkKind(),
@@ -19,6 +21,7 @@ std::vector<ProblemKind> allProblemKinds() {
       designPidKind(),
       designRobotServoKind(),
       designRobotTrackingKind(),
+      optimizeTrajectoryKind(),
   };
 }
 

@@ -128,15 +128,12 @@ TEST(Cli, QuickCommandBadInputs) {
   EXPECT_EQ(r.err.rfind("trajkit: error: unknown robot 'nosuchrobot'", 0), 0u) << r.err;
 }
 
-TEST(Cli, OptimizeShowsIpoptProgressOnStderrOnly) {  // spec/70 T-I8: stdout carries no Ipopt banner
-  const std::string out = freshDirectory("optimize-progress");
+TEST(Cli, OptimizeKeepsStdoutAndCapturedStderrClean) {  // spec/70 T-I8: no Ipopt banner (sb yes, print_level 0)
+  const std::string out = freshDirectory("optimize-clean");
   const CommandResult r = runTrajkit("solve problems/optimize/di_min_time.yaml --no-plots --out '" + out + "'");
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.err.find("ipopt iter    0  objective"), std::string::npos) << r.err;
   EXPECT_EQ(r.out.find("Ipopt"), std::string::npos) << r.out;
-  const CommandResult quiet = runTrajkit("solve problems/optimize/di_min_time.yaml --quiet --no-plots --out '" + out + "'");
-  EXPECT_EQ(quiet.exit_code, 0);
-  EXPECT_EQ(quiet.err.find("ipopt iter"), std::string::npos) << quiet.err;
+  EXPECT_EQ(r.err.find("ipopt iter"), std::string::npos) << r.err;  // progress only on a terminal
 }
 
 }  // namespace

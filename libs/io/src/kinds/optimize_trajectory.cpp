@@ -1,6 +1,8 @@
 // optimize.trajectory: minimum-time / energy / jerk / acceleration trajectories by direct
 // collocation over the robot's inverse dynamics, solved with Ipopt (spec/70 §O2–§O3, §O5,
 // §O9.1, §O9.3–§O9.4). Parsing checks everything (§O3.2, §O5.3) before the job solves.
+#include <unistd.h>
+
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -459,7 +461,9 @@ ProblemKind optimizeTrajectoryKind() {
   kind.parse = [](const Value& root, const ProblemContext& context) -> Job {
     auto setup = std::make_shared<Setup>(parse(root, context));
     setup->problem.robot = &setup->robot;
-    const bool quiet = context.quiet;
+    // Progress on stderr only when it is a terminal (DESIGN.md), so captured stderr holds
+    // only the warnings and the error line.
+    const bool quiet = context.quiet || !isatty(STDERR_FILENO);
     return [setup, quiet](Output& out) {
       const Setup& s = *setup;
       const CollocationProblem& p = s.problem;

@@ -1,5 +1,5 @@
 # exit: 2
-# error: trajkit: error: tests/cli/bad/optimize_fixed_time_too_short.yaml:10:24: key 'time.T': T = 1.5 s is shorter than the kinematic minimum 2 s that the velocity and acceleration limits allow
+# error: trajkit: error: tests/cli/bad/optimize_fixed_time_too_short.yaml:12:24: key 'time.T': T = 1.5 s is shorter than the kinematic minimum 2 s that the velocity and acceleration limits allow
 kind: optimize.trajectory
 robot:
   name: double_integrator

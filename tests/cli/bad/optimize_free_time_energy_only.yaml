@@ -1,5 +1,5 @@
 # exit: 2
-# error: trajkit: error: tests/cli/bad/optimize_free_time_energy_only.yaml:1:1: a free duration with only energy, jerk or acceleration weights is ill-posed (the cost falls as T grows, T → ∞); fix T (time.mode: fixed) or add objective.time > 0 or time.bounds
+# error: trajkit: error: tests/cli/bad/optimize_free_time_energy_only.yaml:3:1: a free duration with only energy, jerk or acceleration weights is ill-posed (the cost falls as T grows, T → ∞); fix T (time.mode: fixed) or add objective.time > 0 or time.bounds
 kind: optimize.trajectory
 robot:
   name: double_integrator

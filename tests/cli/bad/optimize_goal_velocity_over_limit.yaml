@@ -1,5 +1,5 @@
 # exit: 2
-# error: trajkit: error: tests/cli/bad/optimize_goal_velocity_over_limit.yaml:9:20: key 'goal.qd': joint 1 = 2 exceeds its limit 1 (infeasible boundary state)
+# error: trajkit: error: tests/cli/bad/optimize_goal_velocity_over_limit.yaml:11:20: key 'goal.qd': joint 1 = 2 exceeds its limit 1 (infeasible boundary state)
 kind: optimize.trajectory
 robot:
   name: double_integrator

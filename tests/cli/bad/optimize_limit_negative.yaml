@@ -1,5 +1,5 @@
 # exit: 2
-# error: trajkit: error: tests/cli/bad/optimize_limit_negative.yaml:7:19: key 'limits.tau_max': joint 1 is -5.000000; expected a positive limit or null
+# error: trajkit: error: tests/cli/bad/optimize_limit_negative.yaml:9:19: key 'limits.tau_max': joint 1 is -5.000000; expected a positive limit or null
 kind: optimize.trajectory
 robot:
   name: double_integrator

@@ -1,5 +1,5 @@
 # exit: 2
-# error: trajkit: error: tests/cli/bad/optimize_limit_wrong_length.yaml:4:11: key 'limits.qd_max': expected a list of 6 numbers, got 5
+# error: trajkit: error: tests/cli/bad/optimize_limit_wrong_length.yaml:6:11: key 'limits.qd_max': expected a list of 6 numbers, got 5
 kind: optimize.trajectory
 robot: puma560
 limits:

@@ -1,5 +1,5 @@
 # exit: 2
-# error: trajkit: error: tests/cli/bad/optimize_linear_solver_ma27.yaml:10:25: key 'solver.linear_solver': 'ma27' is not available in this Ipopt build (Debian's 3.11.9 has no HSL, Pardiso or WSMP); expected mumps
+# error: trajkit: error: tests/cli/bad/optimize_linear_solver_ma27.yaml:12:25: key 'solver.linear_solver': 'ma27' is not available in this Ipopt build (Debian's 3.11.9 has no HSL, Pardiso or WSMP); expected mumps
 kind: optimize.trajectory
 robot:
   name: double_integrator

@@ -1,5 +1,5 @@
 # exit: 2
-# error: trajkit: error: tests/cli/bad/optimize_min_time_no_limits.yaml:9:19: key 'objective.time': minimum time is unbounded: joint 1 moves but has no velocity, acceleration or torque limit (and time.bounds has no lower bound above 0.001 s); give a limit
+# error: trajkit: error: tests/cli/bad/optimize_min_time_no_limits.yaml:11:19: key 'objective.time': minimum time is unbounded: joint 1 moves but has no velocity, acceleration or torque limit (and time.bounds has no lower bound above 0.001 s); give a limit
 kind: optimize.trajectory
 robot:
   name: double_integrator

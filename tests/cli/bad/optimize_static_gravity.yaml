@@ -1,5 +1,5 @@
 # exit: 2
-# error: trajkit: error: tests/cli/bad/optimize_static_gravity.yaml:9:12: key 'start.q': static infeasibility: holding joint 1 at rest needs 4.905 N·m of gravity torque, the limits allow [-4, 4]
+# error: trajkit: error: tests/cli/bad/optimize_static_gravity.yaml:11:12: key 'start.q': static infeasibility: holding joint 1 at rest needs 4.905 N·m of gravity torque, the limits allow [-4, 4]
 kind: optimize.trajectory
 robot:
   name: pendulum

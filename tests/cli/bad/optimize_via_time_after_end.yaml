@@ -1,5 +1,5 @@
 # exit: 2
-# error: trajkit: error: tests/cli/bad/optimize_via_time_after_end.yaml:10:22: key 'vias[0].time': via time 2.5 s is not before the end T = 2 s
+# error: trajkit: error: tests/cli/bad/optimize_via_time_after_end.yaml:12:22: key 'vias[0].time': via time 2.5 s is not before the end T = 2 s
 kind: optimize.trajectory
 robot:
   name: double_integrator

@@ -171,5 +171,13 @@ TEST(Cli, QuickCommandBadInputs) {
   EXPECT_EQ(r.err.rfind("trajkit: error: unknown robot 'nosuchrobot'", 0), 0u) << r.err;
 }
 
+TEST(Cli, OptimizeKeepsStdoutAndCapturedStderrClean) {  // spec/70 T-I8: no Ipopt banner (sb yes, print_level 0)
+  const std::string out = freshDirectory("optimize-clean");
+  const CommandResult r = runTrajkit("solve problems/optimize/di_min_time.yaml --no-plots --out '" + out + "'");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.find("Ipopt"), std::string::npos) << r.out;
+  EXPECT_EQ(r.err.find("ipopt iter"), std::string::npos) << r.err;  // progress only on a terminal
+}
+
 }  // namespace
 }  // namespace trajkit::test

@@ -22,6 +22,7 @@ ProblemKind designDecoupleKind();
 ProblemKind designPidKind();
 ProblemKind designRobotServoKind();
 ProblemKind designRobotTrackingKind();
+ProblemKind optimizeTrajectoryKind();
 ProblemKind optimizePathTimingKind();
 ProblemKind controlSimulateKind();
 ProblemKind underactuatedSimulateKind();

@@ -20,12 +20,14 @@ std::vector<ProblemKind> allProblemKinds() {
       designPidKind(),
       designRobotServoKind(),
       designRobotTrackingKind(),
+      optimizeTrajectoryKind(),
       optimizePathTimingKind(),
       controlSimulateKind(),
       underactuatedSimulateKind(),
       underactuatedRelativeDegreeKind(),
       identifyExcitationKind(),
       identifyParametersKind(),
+      optimizeTrajectoryKind(),
   };
 }
 

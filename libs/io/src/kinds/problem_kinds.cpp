@@ -27,7 +27,6 @@ std::vector<ProblemKind> allProblemKinds() {
       underactuatedRelativeDegreeKind(),
       identifyExcitationKind(),
       identifyParametersKind(),
-      optimizeTrajectoryKind(),
   };
 }
 

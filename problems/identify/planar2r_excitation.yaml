@@ -2,7 +2,7 @@
 # cond(W_b) on 200 samples, with |q| <= 2 rad, |qd| <= 2 rad/s, |qdd| <= 6 rad/s^2 on 200 samples,
 # from the hand-chosen start of §7.5 item 6 (cond 77.4) and two seeded starts.
 kind: identify.excitation
-robot: planar2r_ident
+robot: ../../data/identification/planar2r_ident.yaml
 excitation:
   period: 10
   harmonics: 5

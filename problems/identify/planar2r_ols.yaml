@@ -4,7 +4,7 @@
 # validated on the hand-chosen held-out excitation (seed 43). The NLS is regularised towards a
 # CAD-like prior (planar2r_cad), not the truth.
 kind: identify.parameters
-robot: planar2r_ident
+robot: ../../data/identification/planar2r_ident.yaml
 model: {motor_inertia: reflected, friction: {viscous: true, coulomb: sign}}
 parameters:
   simulate:
@@ -18,7 +18,7 @@ parameters:
     noise: {sigma_q: 0, sigma_tau: [0.2, 0.05]}
     seed: 42
   estimators: [ols, wls, nls]
-  nls: {residuals: compressed, prior: {robot: planar2r_cad, gamma: 1.0e-4}}
+  nls: {residuals: compressed, prior: {robot: ../../data/identification/planar2r_cad.yaml, gamma: 1.0e-4}}
   validation:
     simulate:
       trajectory:

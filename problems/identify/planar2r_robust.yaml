@@ -2,7 +2,7 @@
 # 50th sample from 7, −1 N m on joint 2 every 50th from 29, i.e. 20 σ). WLS is pulled away;
 # the Huber fit (one residual per sample and joint, whitened by MAD scales) is not.
 kind: identify.parameters
-robot: planar2r_ident
+robot: ../../data/identification/planar2r_ident.yaml
 parameters:
   simulate:
     trajectory:
@@ -16,4 +16,4 @@ parameters:
     seed: 42
     outliers: [{joint: 1, every: 50, offset: 7, value: 4.0}, {joint: 2, every: 50, offset: 29, value: -1.0}]
   estimators: [wls, nls]
-  nls: {loss: huber, robust_unit: row, prior: {robot: planar2r_cad, gamma: 1.0e-4}, covariance: true}
+  nls: {loss: huber, robust_unit: row, prior: {robot: ../../data/identification/planar2r_cad.yaml, gamma: 1.0e-4}, covariance: true}

@@ -3,7 +3,7 @@
 # WLS on one period of the §7.6 identification excitation at 200 Hz (N = 2000) with exact
 # positions and 0.05 N m torque noise.
 kind: identify.parameters
-robot: puma560_ident
+robot: ../../data/identification/puma560_ident.yaml
 model: {motor_inertia: reflected, friction: {viscous: true, coulomb: sign}}
 base: {samples: auto, seed: 1}
 parameters:

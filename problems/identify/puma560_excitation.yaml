@@ -4,7 +4,7 @@
 # 400 samples) from the seeded start x0 = [q_mid; 0.2 u − 0.1], u from SplitMix64(2024)
 # (cond 14 782). One start at CI size.
 kind: identify.excitation
-robot: puma560_ident
+robot: ../../data/identification/puma560_ident.yaml
 excitation:
   period: 10
   harmonics: 5

@@ -4,7 +4,7 @@
 # torques raw, WLS; errors against the true base parameters and on the held-out trajectory
 # x_v = [q_mid; 0.5 u − 0.25] with u from SplitMix64(77).
 kind: identify.parameters
-robot: puma560_ident
+robot: ../../data/identification/puma560_ident.yaml
 parameters:
   simulate:
     trajectory:

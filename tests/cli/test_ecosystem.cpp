@@ -136,7 +136,7 @@ TEST(Ecosystem, SweepEmitsFilesAndASlurmScript) {
 TEST(Ecosystem, SweepKeepsRelativeFilesOfTheProblem) {
   // puma560_inverse.yaml reads ../../data/trajectories/...csv: the copies must still find it
   const std::string dir = freshDirectory("ecosystem-sweep-paths");
-  const CommandResult r = runTrajkit("sweep problems/dynamics/puma560_inverse.yaml --set terms.friction=true,false "
+  const CommandResult r = runTrajkit("sweep problems/dynamics/puma560_inverse.yaml --set name=inv_a,inv_b "
                                      "--quiet --no-plots --out " + dir);
   ASSERT_EQ(r.exit_code, 0) << r.err << slurpFile(dir + "/puma560_inverse-1.log");
   const nlohmann::json s = nlohmann::json::parse(slurpFile(dir + "/summary.json"));

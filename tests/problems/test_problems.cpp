@@ -43,7 +43,9 @@ TEST_P(ReferenceProblem, SolvesAndMatchesGolden) {
   ASSERT_EQ(r.exit_code, expectedExit) << r.err;
   std::ifstream a(out + "/result.json"), g(golden);
   const nlohmann::json actual = nlohmann::json::parse(a), expected = nlohmann::json::parse(g);
-  const std::vector<std::string> diffs = compareJson(actual, expected, {}, {"timings"});
+  // "benchmark" (plan.collision_free) holds figures of time-limited planner runs, which vary
+  // with the machine's speed like timings do; its log format is tested in tests/collision.
+  const std::vector<std::string> diffs = compareJson(actual, expected, {}, {"timings", "benchmark"});
   std::string report;
   for (std::size_t i = 0; i < diffs.size() && i < 20; ++i) report += diffs[i] + "\n";
   EXPECT_TRUE(diffs.empty()) << diffs.size() << " differences:\n" << report;

@@ -21,7 +21,9 @@ FloatingBaseRobot parseFloatingBaseRobot(const Value& v) {
     const Value x = f.at(key, what);
     const VecX a = x.vector(3);
     for (int i = 0; i < 3; ++i) {
-      if (!(a[i] > 0)) x.fail(std::string("expected positive values (") + what + "), got " + x.string() + "");
+      if (!(a[i] > 0))
+        x.fail(std::string("expected positive values (") + what + "), got " + std::to_string(a[i]) + " at position " +
+               std::to_string(i + 1));
       out[i] = a[i];
     }
   };

@@ -1,7 +1,7 @@
 # exit: 2
-# error: TBD
+# error: trajkit: error: tests/cli/bad/identify_data_and_simulate.yaml:6:3: key 'parameters': parameters: give exactly one of data: {file: ...} and simulate: {...}
 kind: identify.parameters
-robot: planar2r_ident
+robot: ../../../data/identification/planar2r_ident.yaml
 parameters:
   data: {file: identify_data/too_few.csv}
   simulate:

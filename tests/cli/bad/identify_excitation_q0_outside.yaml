@@ -1,7 +1,7 @@
 # exit: 2
-# error: TBD
+# error: trajkit: error: tests/cli/bad/identify_excitation_q0_outside.yaml:8:12: key 'excitation.x0.q0': q0 of joint 2 = 2.500000 lies outside its position box [-1.800000, 1.800000] (joint limits less the margin q_margin)
 kind: identify.excitation
-robot: planar2r_ident
+robot: ../../../data/identification/planar2r_ident.yaml
 excitation:
   harmonics: 2
   constraint_samples: 200

@@ -1,3 +1,5 @@
+# exit: 1
+# error: trajkit: numerical failure: the simulation diverged at t = 0.843 s (state not finite)
 kind: underactuated.simulate
 robot: space_robot
 initial: {q: [0, 0.6, -1.2]}

@@ -1,3 +1,5 @@
+# exit: 2
+# error: trajkit: error: tests/cli/bad/underactuated_input_matrix_2x2.yaml:11:19: key 'robot.floating_base.input_matrix': the input matrix H must be 3x2 (3 coordinates q0, q1, q2 by 2 joint torques, spec/60 §1.5); got 2x2
 kind: underactuated.simulate
 robot:
   name: paper_h

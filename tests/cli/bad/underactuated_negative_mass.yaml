@@ -1,3 +1,5 @@
+# exit: 2
+# error: trajkit: error: tests/cli/bad/underactuated_negative_mass.yaml:6:71: key 'robot.floating_base.mass': expected positive values (m0 (base), m1, m2 in kg), got -4.000000 at position 2
 kind: underactuated.simulate
 robot:
   name: broken_space_robot

@@ -73,7 +73,7 @@ struct Setup {
   bool time_scaling = true;
   std::optional<JointSamples> guess_samples;
   double sample_dt = 0.001;
-  bool write_trajectory = true, write_nodes = true, write_plot = true, write_log = false;
+  bool write_trajectory = true, write_nodes = true, write_plot = true;
   std::string reg_torque = "auto";
   std::vector<std::string> warnings;
 };
@@ -299,11 +299,10 @@ Setup parse(const Value& root, const ProblemContext& context) {
     if (auto f = out->find("files")) {
       s.write_trajectory = s.write_nodes = s.write_plot = false;
       for (const Value& item : f->list()) {
-        const std::string w = item.choice({"trajectory", "nodes", "plot", "ipopt_log"});
+        const std::string w = item.choice({"trajectory", "nodes", "plot"});
         if (w == "trajectory") s.write_trajectory = true;
         if (w == "nodes") s.write_nodes = true;
         if (w == "plot") s.write_plot = true;
-        if (w == "ipopt_log") s.write_log = true;
       }
     }
   }

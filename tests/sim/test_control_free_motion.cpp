@@ -6,6 +6,7 @@
 #include "trajkit/core/error.hpp"
 
 #include "control_test_setup.hpp"
+#include "trajkit/sim/signal_recorder.hpp"
 #include "trajkit/control/free_motion.hpp"
 #include "trajkit/core/axis_angle.hpp"
 #include "trajkit/dynamics/regressor.hpp"
@@ -13,22 +14,6 @@
 
 namespace trajkit {
 namespace {
-
-class Recorder final : public Controller {
- public:
-  explicit Recorder(Controller& c) : c_(c) {}
-  void reset() override { c_.reset(); rows.clear(); }
-  void compute(double t, const VecX& q, const VecX& qd, VecX& tau) override {
-    c_.compute(t, q, qd, tau);
-    c_.signals(buf_);
-    rows.push_back(buf_);
-  }
-  std::vector<VecX> rows;
-
- private:
-  Controller& c_;
-  VecX buf_;
-};
 
 // With α̂ = 0.8α and k large enough for the model error, s starts at 0 (5.162c), stays in the
 // layer |s_i| ≤ φ_i, and the error stays within the layer's precision |q̃_i| ≤ 2φ_i/λ.
@@ -41,7 +26,7 @@ TEST(SlidingRobot, StaysInTheBoundaryLayer) {
   g.k = VecX::Constant(2, 30);
   g.phi = VecX::Constant(2, 0.5);
   SlidingRobot c(estimate, ref, g);
-  Recorder rec(c);
+  SignalRecorder rec(c);
   SimulationInput in;
   in.q0 = Eigen::Vector2d(0, 1);
   in.qd0 = Eigen::Vector2d(1, 0);
@@ -49,15 +34,15 @@ TEST(SlidingRobot, StaysInTheBoundaryLayer) {
   ASSERT_TRUE(r.ok());
   double maxS = 0, maxRatio = 0;
   VecX a(2), ad(2), add(2);
-  for (std::size_t k = 0; k < rec.rows.size(); ++k) {
-    maxS = std::max(maxS, rec.rows[k].cwiseAbs().maxCoeff());
+  for (std::size_t k = 0; k < rec.rows().size(); ++k) {
+    maxS = std::max(maxS, rec.rows()[k].cwiseAbs().maxCoeff());
     ref.evaluate(r.log.t[static_cast<Eigen::Index>(k)], a, ad, add);
     maxRatio = std::max(maxRatio, (a - r.log.q.row(static_cast<Eigen::Index>(k)).transpose()).cwiseAbs().maxCoeff() / (2 * 0.5 / 10));
   }
   EXPECT_LE(maxS, 0.5);
   EXPECT_LE(maxRatio, 1.0);
   EXPECT_GT(maxS, 1e-3);  // the model error is visible
-  EXPECT_EQ(rec.rows.front().cwiseAbs().maxCoeff(), 0.0);  // s(0) = 0
+  EXPECT_EQ(rec.rows().front().cwiseAbs().maxCoeff(), 0.0);  // s(0) = 0
   const VecX phi = balancedLayer(g);
   EXPECT_DOUBLE_EQ(phi[0], 3.0);
 }

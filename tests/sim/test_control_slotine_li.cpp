@@ -6,6 +6,7 @@
 #include "trajkit/core/error.hpp"
 
 #include "control_test_setup.hpp"
+#include "trajkit/sim/signal_recorder.hpp"
 #include "trajkit/control/slotine_li.hpp"
 #include "trajkit/dynamics/coriolis.hpp"
 #include "trajkit/dynamics/crba.hpp"
@@ -72,32 +73,16 @@ VecX lyapunov(const T28& s, const SlotineLiJoint& c, const SimulationResult& r, 
   return V;
 }
 
-class Recorder final : public Controller {
- public:
-  explicit Recorder(Controller& c) : c_(c) {}
-  void reset() override { c_.reset(); rows.clear(); }
-  void compute(double t, const VecX& q, const VecX& qd, VecX& tau) override {
-    c_.compute(t, q, qd, tau);
-    c_.signals(buf_);
-    rows.push_back(buf_);
-  }
-  std::vector<VecX> rows;
-
- private:
-  Controller& c_;
-  VecX buf_;
-};
-
 // T-28 with the standard parameters: V non-increasing up to the sampling error, the error
 // converges, and under the persistently exciting sin/cos reference the torque prediction of α̂
 // converges to the plant's (the identifiable part of α̂ → α).
 TEST(SlotineLi, LyapunovDecreasesAndTrackingConvergesT28) {
   const T28 s;
   SlotineLiJoint c(s.halfModel(), s.ref, s.gains());
-  Recorder rec(c);
+  SignalRecorder rec(c);
   const SimulationResult r = simulate(s.arm, rec, s.start(), ctltest::rk4(20, 1e-3, 1e-3));
   ASSERT_TRUE(r.ok()) << r.message;
-  const VecX V = lyapunov(s, c, r, rec.rows);
+  const VecX V = lyapunov(s, c, r, rec.rows());
   double maxInc = 0;
   for (Eigen::Index k = 1; k < V.size(); ++k) maxInc = std::max(maxInc, V[k] - V[k - 1]);
   EXPECT_LE(maxInc, 1e-4 * V[0]);  // sampled at 1 ms: non-increasing up to O(T_s²) per step
@@ -116,7 +101,7 @@ TEST(SlotineLi, LyapunovDecreasesAndTrackingConvergesT28) {
       if (r.log.t[k] < from || r.log.t[k] > to) continue;
       s.ref.evaluate(r.log.t[k], a, ad, add);
       slotineLiRegressor(s.arm, a, ad, ad, add, ws, scratch, Y);
-      worst = std::max(worst, (Y * (rec.rows[static_cast<std::size_t>(k)].tail(alpha.size()) - alpha)).cwiseAbs().maxCoeff());
+      worst = std::max(worst, (Y * (rec.rows()[static_cast<std::size_t>(k)].tail(alpha.size()) - alpha)).cwiseAbs().maxCoeff());
     }
     return worst;
   };

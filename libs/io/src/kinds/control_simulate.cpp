@@ -17,6 +17,7 @@
 #include "trajkit/control/slotine_li.hpp"
 #include "trajkit/core/error.hpp"
 #include "trajkit/dynamics/crba.hpp"
+#include "trajkit/sim/signal_recorder.hpp"
 #include "trajkit/dynamics/regressor.hpp"
 #include "trajkit/kinematics/jacobian.hpp"
 #include "trajkit/sim/lq_tracking.hpp"
@@ -380,24 +381,6 @@ ControllerSetup readController(const Value& c, const Robot& model, const Referen
   }
   return setup;
 }
-
-/// Records the controller's signals at every control instant (the log rows).
-class SignalRecorder final : public Controller {
- public:
-  explicit SignalRecorder(Controller& inner) : inner_(inner) {}
-  void reset() override { inner_.reset(); rows_.clear(); }
-  void compute(double t, const VecX& q, const VecX& qd, VecX& tau) override {
-    inner_.compute(t, q, qd, tau);
-    inner_.signals(buf_);
-    rows_.push_back(buf_);
-  }
-  const std::vector<VecX>& rows() const { return rows_; }
-
- private:
-  Controller& inner_;
-  VecX buf_;
-  std::vector<VecX> rows_;
-};
 
 nlohmann::json errorStatistics(const MatX& e) {
   const nlohmann::json s = columnStatistics(e);

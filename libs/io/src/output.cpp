@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -29,10 +30,24 @@ std::string quoted(const std::string& s) {
   return out + "'";
 }
 
-// Draws one plot; a gnuplot failure loses the plot, never the results.
+// Runs gnuplot to draw `file` in `dir` with the `terminal` line and the `script`: the picture goes
+// to a temporary file, renamed into place only when gnuplot succeeded, so a gnuplot failure loses
+// the picture, never the results.
+bool runGnuplot(const std::filesystem::path& dir, const std::string& file, const std::string& terminal,
+                const std::string& script) {
+  const std::filesystem::path png = dir / file;
+  const std::filesystem::path tmp = dir / ("." + file + ".tmp-" + uniqueSuffix());
+  const std::filesystem::path scriptFile = dir / ("." + file + ".gp-" + uniqueSuffix());
+  writeFileAtomically(scriptFile, terminal + "\nset output " + quoted(tmp.string()) + "\n" + script);
+  const std::string command = "gnuplot \"" + scriptFile.string() + "\" 2>/dev/null";
+  const bool ok = std::system(command.c_str()) == 0 && std::filesystem::exists(tmp);
+  std::filesystem::remove(scriptFile);
+  if (ok) std::filesystem::rename(tmp, png);
+  else std::filesystem::remove(tmp);
+  return ok;
+}
+
 bool drawPlot(const std::filesystem::path& dir, const Plot& plot, const Table& table) {
-  const std::filesystem::path png = dir / plot.file;
-  const std::filesystem::path tmp = dir / ("." + plot.file + ".tmp-" + uniqueSuffix());
   // Distinct colours (no repeats up to 8 series, DESIGN.md plot conventions).
   static const char* palette[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#17becf"};
   const std::filesystem::path data = dir / plot.table;
@@ -49,9 +64,7 @@ bool drawPlot(const std::filesystem::path& dir, const Plot& plot, const Table& t
   };
   const bool two = !plot.lower_columns.empty();
   std::ostringstream script;
-  script << "set terminal png size 960," << (two ? 800 : 600) << " noenhanced\n"
-         << "set output " << quoted(tmp.string()) << "\n"
-         << "set datafile separator ','\n"
+  script << "set datafile separator ','\n"
          << "set grid\nset key outside right\n";
   if (two) script << "set multiplot layout 2,1 title " << quoted(plot.title) << "\n";
   else script << "set title " << quoted(plot.title) << "\n";
@@ -62,14 +75,21 @@ bool drawPlot(const std::filesystem::path& dir, const Plot& plot, const Table& t
     script << "set ylabel " << quoted(plot.lower_ylabel) << "\n"
            << "plot " << series(plot.lower_columns, {}, {}) << "\nunset multiplot\n";
   }
-  const std::filesystem::path scriptFile = dir / ("." + plot.file + ".gp-" + uniqueSuffix());
-  writeFileAtomically(scriptFile, script.str());
-  const std::string command = "gnuplot \"" + scriptFile.string() + "\" 2>/dev/null";
-  const bool ok = std::system(command.c_str()) == 0 && std::filesystem::exists(tmp);
-  std::filesystem::remove(scriptFile);
-  if (ok) std::filesystem::rename(tmp, png);
-  else std::filesystem::remove(tmp);
-  return ok;
+  const std::string terminal = "set terminal png size 960," + std::to_string(two ? 800 : 600) + " noenhanced";
+  return runGnuplot(dir, plot.file, terminal, script.str());
+}
+
+bool drawHeatMap(const std::filesystem::path& dir, const HeatMap& map) {
+  std::ostringstream script;
+  script << "set datafile separator ','\n"
+         << "set title " << quoted(map.title) << "\n"
+         << "set xlabel " << quoted(map.xlabel) << "\nset ylabel " << quoted(map.ylabel) << "\n"
+         << "set cblabel " << quoted(map.zlabel) << "\n"
+         << "set autoscale xfix\nset autoscale yfix\n";
+  if (std::isfinite(map.z_min)) script << "set cbrange [" << map.z_min << ":*]\n";
+  script << "plot " << quoted((dir / map.table).string()) << " every ::1 using " << map.x_column + 1 << ":"
+         << map.y_column + 1 << ":" << map.z_column + 1 << " with image title ''\n";
+  return runGnuplot(dir, map.file, "set terminal png size 720,600 noenhanced", script.str());
 }
 
 }  // namespace
@@ -83,6 +103,8 @@ void Output::addTable(const std::string& file, Table table) {
 void Output::addText(const std::string& file, std::string content) { texts_.emplace_back(file, std::move(content)); }
 
 void Output::addPlot(Plot plot) { plots_.push_back(std::move(plot)); }
+
+void Output::addHeatMap(HeatMap map) { heat_maps_.push_back(std::move(map)); }
 
 nlohmann::json toJson(const VecX& v) {
   nlohmann::json a = nlohmann::json::array();
@@ -129,6 +151,8 @@ std::vector<std::string> Output::write(const std::filesystem::path& dir, bool pl
       for (const auto& [file, table] : tables_)
         if (file == plot.table && drawPlot(dir, plot, table)) written.push_back(plot.file);
     }
+    for (const HeatMap& map : heat_maps_)
+      if (drawHeatMap(dir, map)) written.push_back(map.file);
   }
   // result.json last: its presence means the run completed.
   writeFileAtomically(dir / "result.json", result_.dump(2) + "\n");

@@ -99,21 +99,25 @@ ProblemKind underactuatedRelativeDegreeKind() {
           }
         }
       out.addTable("relative_degree_grid.csv", grid);
-      // maps.gp draws every map as a PNG heat map of log10|phi| (`gnuplot maps.gp` in the output
-      // directory): the singular sets are the dark curves.
-      std::ostringstream gp;
-      gp << "# Heat maps of the singular sets: gnuplot maps.gp (in this directory)\n"
-         << "set terminal png size 720,600 noenhanced\nset datafile separator ','\n"
-         << "set xlabel 'q1 [rad]'\nset ylabel 'q2 [rad]'\nset autoscale xfix\nset autoscale yfix\nset cbrange [-3:*]\n";
+      // One heat map of log10|phi| per output: the singular sets are the dark curves. The colour
+      // range starts at -3 so the zero curves stand out instead of the 1e-12 floor.
       for (int k = 0; k < nf; ++k) {
         std::string stem = toString(outputs[k]);
         for (char& ch : stem)
           if (ch == ',') ch = '_';
-        gp << "set output 'map_" << stem << ".png'\nset title 'log10 |phi_" << toString(outputs[k]) << "|, q0 = " << q0
-           << " (dark: singular set)'\nplot 'relative_degree_grid.csv' every ::1 using 1:2:" << 3 + nf + k
-           << " with image title ''\n";
+        HeatMap map;
+        map.file = "map_" + stem + ".png";
+        std::ostringstream title;
+        title << "log10 |phi_" << toString(outputs[k]) << "|, q0 = " << q0 << " (dark: singular set)";
+        map.title = title.str();
+        map.table = "relative_degree_grid.csv";
+        map.z_column = 2 + nf + k;
+        map.xlabel = "q1 [rad]";
+        map.ylabel = "q2 [rad]";
+        map.zlabel = "log10 |phi|";
+        map.z_min = -3;
+        out.addHeatMap(std::move(map));
       }
-      out.addText("maps.gp", gp.str());
       // zero curves at the requested q1
       nlohmann::json roots = nlohmann::json::array();
       for (double q1 : root_q1) {

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,19 @@ struct Plot {
   std::string lower_ylabel = {};
 };
 
+/// A heat map of one column of a regular grid table over two others (PNG, gnuplot `with image`),
+/// when gnuplot is present: rows in any scan order, one per grid point.
+struct HeatMap {
+  std::string file;    ///< e.g. "map_det.png"
+  std::string title;
+  std::string table;   ///< file name of the grid table
+  int x_column = 0;    ///< 0-based column indices of the two grid axes and the mapped value
+  int y_column = 1;
+  int z_column = 2;
+  std::string xlabel, ylabel, zlabel;
+  double z_min = -std::numeric_limits<double>::infinity();  ///< lower end of the colour range (-inf: the data's minimum)
+};
+
 class Output {
  public:
   /// result.json
@@ -38,6 +52,7 @@ class Output {
   void addTable(const std::string& file, Table table);
   void addText(const std::string& file, std::string content);
   void addPlot(Plot plot);
+  void addHeatMap(HeatMap map);
 
   const std::vector<std::pair<std::string, Table>>& tables() const { return tables_; }
 
@@ -46,8 +61,8 @@ class Output {
   void fail(std::string message) { failure_ = std::move(message); }
   const std::string& failure() const { return failure_; }
 
-  /// Writes result.json, the tables, texts and (if `plots` and gnuplot is found) the plots
-  /// into `dir` (created if needed). Returns the names of the files written.
+  /// Writes result.json, the tables, texts and (if `plots` and gnuplot is found) the plots and
+  /// heat maps into `dir` (created if needed). Returns the names of the files written.
   std::vector<std::string> write(const std::filesystem::path& dir, bool plots) const;
 
  private:
@@ -55,6 +70,7 @@ class Output {
   std::vector<std::pair<std::string, Table>> tables_;
   std::vector<std::pair<std::string, std::string>> texts_;
   std::vector<Plot> plots_;
+  std::vector<HeatMap> heat_maps_;
   std::string failure_;
 };
 

@@ -17,6 +17,7 @@
 #include "trajkit/control/slotine_li.hpp"
 #include "trajkit/core/error.hpp"
 #include "trajkit/dynamics/crba.hpp"
+#include "trajkit/control/mrac.hpp"
 #include "trajkit/sim/signal_recorder.hpp"
 #include "trajkit/dynamics/regressor.hpp"
 #include "trajkit/kinematics/jacobian.hpp"
@@ -27,7 +28,7 @@ namespace trajkit::io {
 namespace {
 
 // The controller types of spec/40 §9 this kind runs, by family.
-const std::vector<std::string> kJointTypes = {"decentralized_servo", "computed_torque", "joint_pid", "sliding_robot", "perturbation_lq", "slotine_li_joint"};
+const std::vector<std::string> kJointTypes = {"decentralized_servo", "computed_torque", "joint_pid", "sliding_robot", "perturbation_lq", "slotine_li_joint", "mrac"};
 const std::vector<std::string> kCartesianTypes = {"rmac", "stiffness", "impedance", "hybrid"};
 
 bool isCartesian(const std::string& type) {
@@ -182,6 +183,7 @@ struct ControllerSetup {
   SlotineLiGains slotine;   // for the Lyapunov function
   std::vector<ServoDesign> servo;  // decentralized servo: the designs
   VecX Dbar;
+  nlohmann::json design;    // what the controller's design computed (written as result.json "design")
 };
 
 ControllerSetup readController(const Value& c, const Robot& model, const Reference& ref, double model_period,
@@ -330,6 +332,39 @@ ControllerSetup readController(const Value& c, const Robot& model, const Referen
     if (g.dead_zone && g.phi.size() == 0) c.at("dead_zone", "").fail("the adaptation dead zone needs the layer widths 'phi'");
     setup.slotine = g;
     setup.make = [=] { return std::make_unique<SlotineLiJoint>(model, ref, g); };
+  } else if (type == "mrac") {
+    // Nicosia–Tomei, case (ii) (7.20); omitted gains follow the bounds (7.16) × margin over the
+    // configurations of the reference path (and its start).
+    c.allowKeys({"type", "P_u", "k_d1", "k_d2", "k_d3", "k_i", "R_star", "delta", "margin"});
+    const VecX Rstar = readGain(c, "R_star", 2 * n, false, 1.0);
+    MracGains g;
+    g.P_L = mracLyapunovMatrix(VecX::Constant(n, -1), VecX::Constant(n, -1), Rstar.head(n), Rstar.tail(n));
+    const double margin = c.has("margin") ? c.at("margin", "").positive() : 1.2;
+    std::optional<MracGainBounds> bounds;
+    if (!c.has("P_u") || !c.has("k_d1") || !c.has("k_d3")) {
+      std::vector<VecX> configurations;
+      VecX qa(n), qda(n), qdda(n);
+      for (int k = 0; k <= 200; ++k) {
+        ref.evaluate(ref.startTime() + o.duration * k / 200.0, qa, qda, qdda);
+        configurations.push_back(qa);
+      }
+      bounds = mracGainBounds(model, configurations);
+    }
+    auto gain = [&](const char* key, double bound) { return c.has(key) ? c.at(key, "").nonNegative() : margin * bound; };
+    g.k_u = c.has("P_u") ? c.at("P_u", "").positive() : margin * bounds->k_u;
+    g.k_d1 = gain("k_d1", bounds ? bounds->k_d1 : 0);
+    g.k_d2 = gain("k_d2", 0);
+    g.k_d3 = gain("k_d3", bounds ? bounds->k_d3 : 0);
+    g.k_i = gain("k_i", 0);
+    if (c.has("delta")) g.delta = c.at("delta", "").positive();
+    setup.design = {{"P_L", toJson(g.P_L)}, {"k_u", g.k_u}, {"k_d1", g.k_d1}, {"k_d2", g.k_d2}, {"k_d3", g.k_d3},
+                    {"k_i", g.k_i}, {"delta", g.delta}};
+    if (bounds)
+      setup.design["bounds_7_16"] = {{"margin", margin}, {"k_u", bounds->k_u}, {"k_d1", bounds->k_d1}, {"k_d3", bounds->k_d3},
+                                     {"max_trace_H", bounds->max_trace_H}, {"max_B1L1", bounds->max_B1L1},
+                                     {"max_B1L2", bounds->max_B1L2},
+                                     {"over", "the reference path's configurations (Coulomb friction not covered)"}};
+    setup.make = [=] { return std::make_unique<MracNicosiaTomei>(n, ref, g); };
   } else {
     setup.task = readTask(c, robot);
     setup.task.R_a = R_start;
@@ -558,6 +593,7 @@ ProblemKind controlSimulateKind() {
         wide << sig, V;
         sig = wide;
       }
+      if (!setup.design.is_null()) j["design"] = setup.design;
       if (!setup.servo.empty()) {
         nlohmann::json d = nlohmann::json::array();
         for (std::size_t i = 0; i < setup.servo.size(); ++i) {

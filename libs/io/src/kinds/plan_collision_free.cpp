@@ -1,13 +1,17 @@
 // plan.collision_free (spec/80 §S6–§S7): a robot with link geometry in a scene of obstacles,
 // a collision-free joint path by OMPL, certified (§S3.4), simplified and turned into a
-// certified trajectory by the book's blends with repair (§S4.1–§S4.3). Planning failures are
+// certified trajectory by the book's blends with repair (§S4.1–§S4.3) or timed time-optimally
+// by the TOPP of optimize.path_timing along a certified curve (§S4.4). Planning failures are
 // reported in result.json with their status and exit 1; no path or trajectory is written then.
 #include <algorithm>
 #include <chrono>
+#include <functional>
+#include <limits>
 #include <set>
 #include <sstream>
 
 #include "common.hpp"
+#include "continuity_output.hpp"
 #include "kinds.hpp"
 #include "plan_common.hpp"
 #include "trajkit/collision/benchmark.hpp"
@@ -28,9 +32,10 @@ struct CollisionSetup {
   AcmOptions acm;
   WorldOptions world;
   PlanRequest request;
-  std::string method = "parabolic";  ///< parabolic | quartic | none
+  std::string method = "parabolic";  ///< parabolic | quartic | topp | none
   double dt = 0.01;
   TrajectoryOptions trajectory;
+  ToppOptions topp;                  ///< method: topp (its .trajectory is `trajectory`)
   bool writePath = true, writeTrajectory = true, writeApproximate = false, clearanceProfile = true;
   std::optional<BenchmarkRequest> benchmark;
   std::string benchmarkLog = "benchmark.log";
@@ -227,8 +232,16 @@ CollisionSetup readSetup(const Value& root, const ProblemContext& context) {
       if (auto x = c->find("min_distance")) r.certify.minDistance = x->positive();
     }
     if (auto t = pp->find("trajectory")) {
-      t->allowKeys({"method", "dt", "check_dt", "repair"});
-      if (auto x = t->find("method")) s.method = x->choice({"parabolic", "quartic", "none"});
+      t->allowKeys({"method", "dt", "check_dt", "repair", "corners", "intervals", "torque"});
+      if (auto x = t->find("method")) s.method = x->choice({"parabolic", "quartic", "topp", "none"});
+      for (const char* key : {"corners", "intervals", "torque"})
+        if (t->has(key) && s.method != "topp") t->at(key, "").fail(std::string("'") + key + "' applies to method: topp only");
+      if (auto x = t->find("corners")) s.topp.corners = x->choice({"blend", "stop"}) == "stop" ? ToppCorners::Stop : ToppCorners::Blend;
+      if (auto x = t->find("intervals")) {
+        s.topp.intervals = x->integer();
+        if (s.topp.intervals < 2) x->fail("expected at least 2 TOPP intervals");
+      }
+      if (auto x = t->find("torque")) s.topp.torque = x->boolean();
       if (auto x = t->find("dt")) s.dt = x->positive();
       if (auto x = t->find("check_dt")) s.trajectory.checkDt = x->positive();
       if (auto rep = t->find("repair")) {
@@ -239,6 +252,7 @@ CollisionSetup readSetup(const Value& root, const ProblemContext& context) {
   }
   s.trajectory.blend = s.method == "quartic" ? BlendKind::Quartic : BlendKind::Parabolic;
   s.trajectory.certify = r.certify;
+  s.topp.trajectory = s.trajectory;
   if (s.method != "none")
     for (int i = 0; i < n; ++i)
       if (!std::isfinite(s.robot.joints[i].limits.qd_max) || !std::isfinite(s.robot.joints[i].limits.qdd_max))
@@ -326,7 +340,7 @@ double tcpLength(const Robot& robot, const std::vector<VecX>& path) {
   return l;
 }
 
-void solve(const CollisionSetup& s, Output& out) {
+void solve(const CollisionSetup& s, Output& out, bool quiet) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   const AllowedCollisionMatrix acm = buildAcm(s.robot, s.acm);
@@ -400,52 +414,151 @@ void solve(const CollisionSetup& s, Output& out) {
   std::string message = "exact solution, path certified";
   if (s.method != "none") {
     const auto tTraj = Clock::now();
-    VecX qdMax(n), qddMax(n);
-    for (int i = 0; i < n; ++i) qdMax[i] = robot.joints[i].limits.qd_max, qddMax[i] = robot.joints[i].limits.qdd_max;
-    const BlendedTrajectory b = blendCertified(world, p.path, qdMax, qddMax, s.trajectory);
+    VecX qdMax(n), qddMax(n), tauMax(n);
+    for (int i = 0; i < n; ++i) {
+      const JointLimits& l = robot.joints[i].limits;
+      qdMax[i] = l.qd_max, qddMax[i] = l.qdd_max, tauMax[i] = l.tau_max;
+    }
+    // The method's continuous-time trajectory on [0, duration], its report and certificate.
+    std::function<JointState(double)> state;
+    double duration = 0;
+    nlohmann::json info;
+    bool certified = false;
+    std::string failure;
+    ContinuityGuarantee guarantee;
+    std::optional<BlendedTrajectory> blend;
+    std::optional<ToppCertified> topp;
+    if (s.method == "topp") {
+      topp = toppCertified(world, p.path, qdMax, qddMax, s.topp);
+      const ToppCertified& tp = *topp;
+      r["timings"]["topp_setup_s"] = tp.result.runtime_setup;
+      r["timings"]["topp_solve_s"] = tp.result.runtime_solve;
+      certified = tp.certified;
+      failure = tp.message;
+      guarantee.acceleration = false;  // s̈ is piecewise constant (§O4.8): q̈ steps between intervals
+      const bool blended = s.topp.corners == ToppCorners::Blend;
+      const PathCertificate& pc = tp.pathCertificate;
+      info = {{"method", "topp"},
+              {"corners", toString(s.topp.corners)},
+              {"corners_note", blended ? "quartic blends through the certified waypoints (spec/80 S4.1), certified at check_dt and "
+                                         "repaired (S4.3), then timed along that curve without stopping"
+                                       : "the certified polyline, timed with a stop at every interior waypoint"},
+              {"check_dt", s.trajectory.checkDt},
+              {"via_points", blended ? tp.blend->waypoints.size() - 1 : p.path.size() - 1},
+              {"insertions", blended ? tp.blend->insertions : 0},
+              {"stops", blended ? tp.blend->stopCount : static_cast<int>(p.path.size()) - 2},
+              {"curve", {{"certified", pc.ok}, {"min_clearance", pc.ok ? nlohmann::json(pc.minClearance) : nlohmann::json(nullptr)},
+                         {"min_clearance_pair", pairJson(pc.minPair)}, {"certification_queries", pc.queries},
+                         {"certificate", blended ? "S4.2 chords of the blend in its own time (|q''(s)| <= qdd_max)" : "S3.4 on the polyline"},
+                         {"blend_duration_s", blended ? nlohmann::json(tp.blend->duration) : nlohmann::json(nullptr)}}}};
+      if (tp.result.ok()) {
+        duration = tp.duration;
+        state = [&tp](double t) { return tp.state(t); };
+        const optimize::ToppLimitRatios& lr = tp.ratios;
+        auto ratios = [](const VecX& v) {
+          nlohmann::json a = nlohmann::json::array();
+          for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(std::isfinite(v[i]) ? nlohmann::json(v[i]) : nlohmann::json(nullptr));
+          return a;
+        };
+        double worst = 0;
+        for (const VecX* v : {&lr.qd_between, &lr.qdd_between, &lr.tau_between})
+          for (Eigen::Index i = 0; i < v->size(); ++i)
+            if (std::isfinite((*v)[i])) worst = std::max(worst, (*v)[i]);
+        info["topp"] = {{"algorithm", "reachability"}, {"status", std::string(optimize::name(tp.result.status))},
+                        {"intervals", static_cast<int>(tp.problem.grid.size()) - 1}, {"scheme", optimize::toString(tp.problem.scheme)},
+                        {"torque_limits", tp.problem.limits.hasTorque()},
+                        {"qd_ratio_points", ratios(lr.qd_points)}, {"qd_ratio_between_points", ratios(lr.qd_between)},
+                        {"qdd_ratio_points", ratios(lr.qdd_points)}, {"qdd_ratio_between_points", ratios(lr.qdd_between)},
+                        {"tau_ratio_points", ratios(lr.tau_points)}, {"tau_ratio_between_points", ratios(lr.tau_between)},
+                        {"max_ratio_between_points", worst}, {"exceeded_between_points", worst > 1 + 1e-9}};
+        info["chord_margin_m"] = chordMargin(world.displacementBound(), tp.qddBound, s.trajectory.checkDt);
+        info["chord_margin_qdd_bound"] = toJson(tp.qddBound);
+      } else {
+        info["topp"] = {{"algorithm", "reachability"}, {"status", std::string(optimize::name(tp.result.status))},
+                        {"message", tp.result.message}};
+      }
+    } else {
+      blend = blendCertified(world, p.path, qdMax, qddMax, s.trajectory);
+      const BlendedTrajectory& b = *blend;
+      certified = b.certified;
+      failure = "the path is certified but its " + s.method + " trajectory is not, after " + std::to_string(b.insertions) +
+                " insertions and " + std::to_string(b.stopCount) + " stops";
+      guarantee.acceleration = s.method == "quartic";  // (4.43): quartic blends are C²
+      const Trajectory& traj = b.plan.trajectory;
+      const double tStart = traj.startTime();
+      duration = b.duration;
+      state = [&traj, tStart](double t) { return traj.state(tStart + t); };
+      info = {{"method", s.method}, {"tau", b.plan.tau}, {"check_dt", s.trajectory.checkDt},
+              {"chord_margin_m", chordMargin(world.displacementBound(), qddMax, s.trajectory.checkDt)},
+              {"via_points", b.waypoints.size() - 1}, {"insertions", b.insertions}, {"stops", b.stopCount}};
+    }
     r["timings"]["trajectory_s"] = std::chrono::duration<double>(Clock::now() - tTraj).count();
-    const Trajectory& traj = b.plan.trajectory;
-    const double tStart = traj.startTime();
+    const PathCertificate& cert = topp ? topp->certificate : blend->certificate;
+    info["certified"] = certified;
+    info["min_clearance"] = cert.queries > 0 ? nlohmann::json(cert.minClearance) : nlohmann::json(nullptr);
+    info["min_clearance_pair"] = pairJson(cert.minPair);
+    info["certification_queries"] = cert.queries;
+    if (!state) {  // the timing itself failed: nothing to sample
+      r["trajectory"] = info;
+      r["status"] = toString(PlanStatus::ValidationFailed);
+      r["message"] = "the path is certified but " + failure;
+      out.fail("validation_failed: " + r["message"].get<std::string>());
+      return;
+    }
     // Samples at multiples of dt plus the exact end time (§S7.2).
     std::vector<double> times;
-    for (long k = 0; k * s.dt < b.duration - 1e-12; ++k) times.push_back(k * s.dt);
-    times.push_back(b.duration);
+    for (long k = 0; k * s.dt < duration - 1e-12; ++k) times.push_back(k * s.dt);
+    times.push_back(duration);
     JointSamples smp;
     smp.t.resize(static_cast<Eigen::Index>(times.size()));
     smp.q.resize(smp.t.size(), n);
     smp.qd.resize(smp.t.size(), n);
     smp.qdd.resize(smp.t.size(), n);
-    MatX clearance(smp.t.size(), 1);
+    MatX clearance(smp.t.size(), 1), tau;
+    if (topp) tau.resize(smp.t.size(), n);
+    DynamicsWorkspace ws;
+    VecX tauK;
     double minSampleClearance = std::numeric_limits<double>::infinity();
     for (std::size_t k = 0; k < times.size(); ++k) {
-      const JointState st = traj.state(tStart + times[k]);
+      const JointState st = state(times[k]);
       smp.t[k] = times[k];
       smp.q.row(k) = st.q.transpose();
       smp.qd.row(k) = st.qd.transpose();
       smp.qdd.row(k) = st.qdd.transpose();
+      if (topp) {
+        optimize::toppInverseDynamics(topp->problem, st.q, st.qd, st.qdd, ws, tauK);
+        tau.row(k) = tauK.transpose();
+      }
       clearance(k, 0) = s.clearanceProfile ? world.clearance(st.q).d : 0.0;
       minSampleClearance = std::min(minSampleClearance, clearance(k, 0));
     }
-    r["trajectory"] = {{"method", s.method}, {"tau", b.plan.tau}, {"duration_s", b.duration}, {"samples", times.size()},
-                       {"dt", s.dt}, {"check_dt", s.trajectory.checkDt},
-                       {"chord_margin_m", chordMargin(world.displacementBound(), qddMax, s.trajectory.checkDt)},
-                       {"via_points", b.waypoints.size() - 1}, {"insertions", b.insertions}, {"stops", b.stopCount},
-                       {"certified", b.certified}, {"min_clearance", b.certificate.minClearance},
-                       {"min_clearance_pair", pairJson(b.certificate.minPair)},
-                       {"min_sample_clearance", s.clearanceProfile ? nlohmann::json(minSampleClearance) : nlohmann::json(nullptr)},
-                       {"certification_queries", b.certificate.queries},
-                       {"joints", {{"qd", limitReport(b.plan.max_velocity, qdMax)}, {"qdd", limitReport(b.plan.max_acceleration, qddMax)}}},
-                       {"end_error", (smp.q.row(smp.t.size() - 1).transpose() - p.path.back()).norm()}};
-    if (!b.certified) {
+    info["duration_s"] = duration;
+    info["samples"] = times.size();
+    info["dt"] = s.dt;
+    info["min_sample_clearance"] = s.clearanceProfile ? nlohmann::json(minSampleClearance) : nlohmann::json(nullptr);
+    info["joints"] = {{"qd", limitReport(smp.qd.cwiseAbs().colwise().maxCoeff().transpose(), qdMax)},
+                      {"qdd", limitReport(smp.qdd.cwiseAbs().colwise().maxCoeff().transpose(), qddMax)}};
+    if (topp) {
+      info["joints"]["tau"] = limitReport(tau.cwiseAbs().colwise().maxCoeff().transpose(), tauMax);
+      info["joints"]["at"] = "output samples (topp.*_ratio_* hold the ratios at and between the TOPP gridpoints)";
+    } else {
+      info["joints"]["qd"] = limitReport(blend->plan.max_velocity, qdMax);
+      info["joints"]["qdd"] = limitReport(blend->plan.max_acceleration, qddMax);
+    }
+    info["end_error"] = (smp.q.row(smp.t.size() - 1).transpose() - p.path.back()).norm();
+    r["trajectory"] = info;
+    if (!certified) {
       r["status"] = toString(PlanStatus::ValidationFailed);
-      r["message"] = "the path is certified but its " + s.method + " trajectory is not, after " + std::to_string(b.insertions) +
-                     " insertions and " + std::to_string(b.stopCount) + " stops";
+      r["message"] = topp ? "the path is certified but " + failure : failure;
       out.fail("validation_failed: " + r["message"].get<std::string>());
       return;
     }
+    writeContinuity(out, smp, {guarantee}, {}, quiet);
     message += ", trajectory certified";
     if (s.writeTrajectory) {
-      Table t = jointTrajectoryTable(smp);
+      std::vector<std::pair<std::string, MatX>> extra;
+      if (topp) extra.emplace_back("tau", tau);
+      Table t = jointTrajectoryTable(smp, extra);
       if (s.clearanceProfile) {
         t.header.push_back("clearance_m");
         MatX rows(t.rows.rows(), t.rows.cols() + 1);
@@ -454,9 +567,14 @@ void solve(const CollisionSetup& s, Output& out) {
       }
       out.addTable("trajectory.csv", t);
       addJointPlots(out, robot.name, "trajectory.csv", n);
+      if (topp) {
+        Plot torque{"tau.png", robot.name + ": joint torques of the time-optimal trajectory", "trajectory.csv", 0, {}, "t [s]", "tau [N m | N]"};
+        for (int i = 0; i < n; ++i) torque.y_columns.push_back(1 + 3 * n + i);
+        out.addPlot(torque);
+      }
       if (s.clearanceProfile)
         out.addPlot({"clearance.png", robot.name + ": clearance along the trajectory (not a certificate)", "trajectory.csv", 0,
-                     {3 * n + 1}, "t [s]", "clearance [m]"});
+                     {static_cast<int>(t.header.size()) - 1}, "t [s]", "clearance [m]"});
     }
   }
   if (s.writePath) {
@@ -497,7 +615,7 @@ void solve(const CollisionSetup& s, Output& out) {
 ProblemKind planCollisionFreeKind() {
   ProblemKind kind;
   kind.name = "plan.collision_free";
-  kind.summary = "collision-free joint path (FCL + OMPL), certified, into a certified blended trajectory (spec/80)";
+  kind.summary = "collision-free joint path (FCL + OMPL), certified, into a certified blended or time-optimal (TOPP) trajectory (spec/80)";
   kind.keys = {"robot", "limits", "geometry", "scene", "start", "goal", "planner", "postprocess", "outputs", "benchmark"};
   kind.parse = [](const Value& root, const ProblemContext& context) -> Job {
     CollisionSetup setup = readSetup(root, context);
@@ -507,7 +625,8 @@ ProblemKind planCollisionFreeKind() {
     } catch (const Error& e) {
       (root.has("geometry") ? root.at("geometry", "") : root.at("robot", "")).fail(e.message());
     }
-    return [setup](Output& out) { solve(setup, out); };
+    const bool quiet = context.quiet;
+    return [setup, quiet](Output& out) { solve(setup, out, quiet); };
   };
   return kind;
 }

@@ -1,7 +1,7 @@
 // Collision queries and planning on the PUMA cell scenes of spec/80 §S5.4:
 // collision checks and clearance (signed distance over every enabled pair) per configuration,
-// and RRTConnect planning time per scene (δ = 0.01 rad, certified final path). Each planning
-// iteration uses a new seed; the counters report the certified fraction and the path length.
+// and planning time per scene and planner (δ = 0.01 rad, certified final path). Each planning
+// iteration uses a new seed; the counters report success, the certified fraction and the path length.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -61,40 +61,70 @@ void BM_Clearance(benchmark::State& st, const std::string& scene) {
       benchmark::Counter(static_cast<double>(w->counters().distance_queries), benchmark::Counter::kIsRate);
 }
 
-void BM_RRTConnect(benchmark::State& st, const std::string& scene) {
+/// One planner on one scene (spec/80 §S5.5, with `optimize: false`: every planner stops at its
+/// first exact solution; 5 s limit). Each iteration uses a new seed (1000, 1001, ...). Counters:
+/// success = OMPL exact solution; certified = the final (repaired, simplified) path certified,
+/// i.e. status solved; median/max of the whole planCollisionFree call and of the OMPL solve alone;
+/// median final path length (rad).
+void BM_Plan(benchmark::State& st, const std::string& scene, const std::string& planner) {
   const auto w = world(scene);
   const ReferenceProblem p = referenceProblem(scene);
   std::uint32_t seed = 1000;
-  int solved = 0, runs = 0;
-  double length = 0;
-  std::vector<double> times;
+  int exact = 0, certified = 0, runs = 0;
+  std::vector<double> times, solveTimes, lengths;
   for (auto _ : st) {
     const auto t0 = std::chrono::steady_clock::now();
     PlanRequest r;
     r.start = p.start;
     r.goal.q = p.goal;
+    r.planner = planner;
+    r.timeLimit = 5;
     r.seed = seed++;
     const PlanResult res = planCollisionFree(*w, r);
     times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    solveTimes.push_back(res.planTime);
     ++runs;
+    exact += res.omplStatusCode == 6;
     if (res.status == PlanStatus::Solved && res.certificate.ok) {
-      ++solved;
-      length += res.length;
+      ++certified;
+      lengths.push_back(res.length);
     }
   }
-  std::sort(times.begin(), times.end());
-  st.counters["median_ms"] = 1e3 * times[times.size() / 2];
-  st.counters["max_ms"] = 1e3 * times.back();
-  st.counters["certified_fraction"] = static_cast<double>(solved) / runs;
-  st.counters["mean_length_rad"] = solved ? length / solved : 0.0;
+  auto median = [](std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+  };
+  st.counters["success_rate"] = static_cast<double>(exact) / runs;
+  st.counters["certified_fraction"] = static_cast<double>(certified) / runs;
+  st.counters["median_ms"] = 1e3 * median(times);
+  st.counters["max_ms"] = 1e3 * *std::max_element(times.begin(), times.end());
+  st.counters["solve_median_ms"] = 1e3 * median(solveTimes);
+  st.counters["solve_max_ms"] = 1e3 * *std::max_element(solveTimes.begin(), solveTimes.end());
+  st.counters["median_length_rad"] = median(lengths);
 }
 
 BENCHMARK_CAPTURE(BM_CollisionCheck, shelf, std::string("shelf"));
 BENCHMARK_CAPTURE(BM_CollisionCheck, pillars, std::string("pillars"));
 BENCHMARK_CAPTURE(BM_Clearance, shelf, std::string("shelf"));
 BENCHMARK_CAPTURE(BM_Clearance, pillars, std::string("pillars"));
-BENCHMARK_CAPTURE(BM_RRTConnect, shelf, std::string("shelf"))->Unit(benchmark::kMillisecond)->Iterations(30);
-BENCHMARK_CAPTURE(BM_RRTConnect, pillars, std::string("pillars"))->Unit(benchmark::kMillisecond)->Iterations(30);
+#define TRAJKIT_BENCH_PLAN(scene, planner, runs)                                                               \
+  BENCHMARK_CAPTURE(BM_Plan, scene##_##planner, std::string(#scene), std::string(#planner))                   \
+      ->Unit(benchmark::kMillisecond)                                                                        \
+      ->Iterations(runs)
+TRAJKIT_BENCH_PLAN(shelf, RRTConnect, 30);
+TRAJKIT_BENCH_PLAN(pillars, RRTConnect, 30);
+TRAJKIT_BENCH_PLAN(shelf, KPIECE1, 10);
+TRAJKIT_BENCH_PLAN(pillars, KPIECE1, 10);
+TRAJKIT_BENCH_PLAN(shelf, LazyPRM, 10);
+TRAJKIT_BENCH_PLAN(pillars, LazyPRM, 10);
+TRAJKIT_BENCH_PLAN(shelf, BITstar, 10);
+TRAJKIT_BENCH_PLAN(pillars, BITstar, 10);
+TRAJKIT_BENCH_PLAN(shelf, RRTstar, 10);
+TRAJKIT_BENCH_PLAN(pillars, RRTstar, 10);
+TRAJKIT_BENCH_PLAN(shelf, PRMstar, 10);
+TRAJKIT_BENCH_PLAN(pillars, PRMstar, 10);
+TRAJKIT_BENCH_PLAN(narrow, RRTConnect, 5);
 
 }  // namespace
 

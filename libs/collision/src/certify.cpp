@@ -79,15 +79,20 @@ double chordMargin(const VecX& r, const VecX& qddMax, double dt) { return r.dot(
 
 PathCertificate certifyTrajectory(const CollisionWorld& world, const std::function<VecX(double)>& q, double T,
                                   double checkDt, const VecX& qddMax, const CertifyOptions& o) {
+  return certifyTrajectory(clearanceFunction(world), world.displacementBound(), q, T, checkDt, qddMax, o);
+}
+
+PathCertificate certifyTrajectory(const ClearanceFunction& clearance, const VecX& r, const std::function<VecX(double)>& q,
+                                  double T, double checkDt, const VecX& qddMax, const CertifyOptions& o) {
   PathCertificate p;
   p.minClearance = std::numeric_limits<double>::infinity();
-  const double extra = chordMargin(world.displacementBound(), qddMax, checkDt);
+  const double extra = chordMargin(r, qddMax, checkDt);
   const long steps = std::max(1L, static_cast<long>(std::ceil(T / checkDt - 1e-9)));
   VecX prev = q(0);
   for (long k = 1; k <= steps; ++k) {
     const double t = std::min(T, k * checkDt);
     const VecX next = q(t);
-    const SegmentCertificate s = certifySegment(world, prev, next, extra, o);
+    const SegmentCertificate s = certifySegment(clearance, r, prev, next, extra, o);
     merge(p, s, static_cast<int>(k - 1));
     if (!s.ok) {
       p.failT = (k - 1) * checkDt + s.failT * (t - (k - 1) * checkDt);  // the failing time

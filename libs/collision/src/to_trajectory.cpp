@@ -26,6 +26,11 @@ JointPlannerInput blendInput(const std::vector<VecX>& W, const std::vector<bool>
 
 BlendedTrajectory blendCertified(const CollisionWorld& world, const std::vector<VecX>& path, const VecX& qdMax,
                                  const VecX& qddMax, const TrajectoryOptions& o) {
+  return blendCertified(clearanceFunction(world), world.displacementBound(), path, qdMax, qddMax, o);
+}
+
+BlendedTrajectory blendCertified(const ClearanceFunction& clearance, const VecX& r, const std::vector<VecX>& path,
+                                 const VecX& qdMax, const VecX& qddMax, const TrajectoryOptions& o) {
   if (path.size() < 2) throwBadInput("a trajectory needs at least a start and a goal");
   BlendedTrajectory out;
   std::vector<VecX> W = path;
@@ -41,7 +46,7 @@ BlendedTrajectory blendCertified(const CollisionWorld& world, const std::vector<
     const Trajectory& traj = out.plan.trajectory;
     const double t0 = traj.startTime(), T = out.plan.duration;
     out.certificate = certifyTrajectory(
-        world, [&](double t) { return traj.position(t0 + t); }, T - t0, o.checkDt, qddMax, o.certify);
+        clearance, r, [&](double t) { return traj.position(t0 + t); }, T - t0, o.checkDt, qddMax, o.certify);
     if (out.certificate.ok) {
       out.certified = true;
       break;

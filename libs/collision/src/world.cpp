@@ -145,9 +145,21 @@ struct CollisionWorld::Impl {
     return out;
   }
 
+  /// A lower bound on the distance of shapes a and b: each lies in its bounding sphere about
+  /// its own origin (§S2.2), so d ≥ |c_a − c_b| − ρ_a − ρ_b; against a box, the exact distance
+  /// from the other's centre to the box minus the other's ρ is tighter (the shelf boards are
+  /// 0.9 m wide, ρ = 0.47 m, but only 0.02 m thick).
   double lowerBound(int a, int b, const std::vector<Frame>& T) const {
     if (!std::isfinite(shapes[a].rho) || !std::isfinite(shapes[b].rho)) return -inf;
-    return (T[a].p - T[b].p).norm() - shapes[a].rho - shapes[b].rho;
+    double lb = (T[a].p - T[b].p).norm() - shapes[a].rho - shapes[b].rho;
+    auto toBox = [&](int box, int other) {
+      const Vec3 local = T[box].R.transpose() * (T[other].p - T[box].p);
+      const Vec3 excess = (local.cwiseAbs() - 0.5 * shapes[box].spec.size).cwiseMax(0.0);
+      return excess.norm() - shapes[other].rho;
+    };
+    if (shapes[a].spec.type == ShapeType::Box) lb = std::max(lb, toBox(a, b));
+    if (shapes[b].spec.type == ShapeType::Box) lb = std::max(lb, toBox(b, a));
+    return lb;
   }
 
   SignedDistance halfspaceDistance(int a, int b, const std::vector<Frame>& T) const {

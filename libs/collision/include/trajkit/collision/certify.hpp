@@ -49,6 +49,9 @@ PathCertificate certifyPath(const CollisionWorld& world, const std::vector<VecX>
 /// extra = Σ r_i e_i, e_i = checkDt²·qddMax_i/8.
 PathCertificate certifyTrajectory(const CollisionWorld& world, const std::function<VecX(double)>& q, double T,
                                   double checkDt, const VecX& qddMax, const CertifyOptions& options);
+/// The same with a clearance functor and the displacement bound r (tests, §S10 T3).
+PathCertificate certifyTrajectory(const ClearanceFunction& clearance, const VecX& r, const std::function<VecX(double)>& q,
+                                  double T, double checkDt, const VecX& qddMax, const CertifyOptions& options);
 /// The chord margin Σ r_i·Δt²·q̈_i,max/8 (§S4.2; 5.80e-5 m for the PUMA at 0.005 s).
 double chordMargin(const VecX& r, const VecX& qddMax, double checkDt);
 

@@ -41,6 +41,9 @@ JointPlannerInput blendInput(const std::vector<VecX>& W, const std::vector<bool>
 /// §S4.3. `path` must be certified (§S3.4); qdMax, qddMax are the joint limits.
 BlendedTrajectory blendCertified(const CollisionWorld& world, const std::vector<VecX>& path, const VecX& qdMax,
                                  const VecX& qddMax, const TrajectoryOptions& options);
+/// The same with a clearance functor and the displacement bound r (tests, §S10 T3).
+BlendedTrajectory blendCertified(const ClearanceFunction& clearance, const VecX& r, const std::vector<VecX>& path,
+                                 const VecX& qdMax, const VecX& qddMax, const TrajectoryOptions& options);
 
 /// How the TOPP path passes the interior waypoints (§S4.4): TOPP needs a C¹ path, so a
 /// polyline corner must either stop or be rounded first.

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 
 #include "trajkit/collision/plan.hpp"
 #include "trajkit/collision/reference_scenes.hpp"
@@ -61,19 +62,29 @@ void BM_Clearance(benchmark::State& st, const std::string& scene) {
       benchmark::Counter(static_cast<double>(w->counters().distance_queries), benchmark::Counter::kIsRate);
 }
 
+/// CPU time of the whole process (all threads: PRM* checks for solutions in a second thread),
+/// robust against a loaded machine where wall-clock times are not.
+double processCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 /// One planner on one scene (spec/80 §S5.5, with `optimize: false`: every planner stops at its
 /// first exact solution; 5 s limit). Each iteration uses a new seed (1000, 1001, ...). Counters:
 /// success = OMPL exact solution; certified = the final (repaired, simplified) path certified,
-/// i.e. status solved; median/max of the whole planCollisionFree call and of the OMPL solve alone;
+/// i.e. status solved; median/max wall time of the whole planCollisionFree call (and its process
+/// CPU time: cpu_*) and wall time of the OMPL solve alone (solve_*);
 /// median final path length (rad).
 void BM_Plan(benchmark::State& st, const std::string& scene, const std::string& planner) {
   const auto w = world(scene);
   const ReferenceProblem p = referenceProblem(scene);
   std::uint32_t seed = 1000;
   int exact = 0, certified = 0, runs = 0;
-  std::vector<double> times, solveTimes, lengths;
+  std::vector<double> times, cpuTimes, solveTimes, lengths;
   for (auto _ : st) {
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = processCpuSeconds();
     PlanRequest r;
     r.start = p.start;
     r.goal.q = p.goal;
@@ -82,6 +93,7 @@ void BM_Plan(benchmark::State& st, const std::string& scene, const std::string& 
     r.seed = seed++;
     const PlanResult res = planCollisionFree(*w, r);
     times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    cpuTimes.push_back(processCpuSeconds() - c0);
     solveTimes.push_back(res.planTime);
     ++runs;
     exact += res.omplStatusCode == 6;
@@ -99,6 +111,8 @@ void BM_Plan(benchmark::State& st, const std::string& scene, const std::string& 
   st.counters["certified_fraction"] = static_cast<double>(certified) / runs;
   st.counters["median_ms"] = 1e3 * median(times);
   st.counters["max_ms"] = 1e3 * *std::max_element(times.begin(), times.end());
+  st.counters["cpu_median_ms"] = 1e3 * median(cpuTimes);
+  st.counters["cpu_max_ms"] = 1e3 * *std::max_element(cpuTimes.begin(), cpuTimes.end());
   st.counters["solve_median_ms"] = 1e3 * median(solveTimes);
   st.counters["solve_max_ms"] = 1e3 * *std::max_element(solveTimes.begin(), solveTimes.end());
   st.counters["median_length_rad"] = median(lengths);

@@ -22,8 +22,10 @@ const Robot& cell() {
   return r;
 }
 
-std::unique_ptr<CollisionWorld> world(const std::string& scene) {
-  return std::make_unique<CollisionWorld>(cell(), referenceProblem(scene).scene, buildAcm(cell(), AcmOptions{}));
+std::unique_ptr<CollisionWorld> world(const std::string& scene, Backend backend = Backend::Broadphase) {
+  WorldOptions o;
+  o.backend = backend;
+  return std::make_unique<CollisionWorld>(cell(), referenceProblem(scene).scene, buildAcm(cell(), AcmOptions{}), o);
 }
 
 std::vector<VecX> randomConfigurations(int count) {
@@ -40,8 +42,8 @@ std::vector<VecX> randomConfigurations(int count) {
   return out;
 }
 
-void BM_CollisionCheck(benchmark::State& st, const std::string& scene) {
-  const auto w = world(scene);
+void BM_CollisionCheck(benchmark::State& st, const std::string& scene, Backend backend) {
+  const auto w = world(scene, backend);
   const std::vector<VecX> qs = randomConfigurations(1000);
   std::size_t k = 0, free = 0;
   for (auto _ : st) {
@@ -118,8 +120,10 @@ void BM_Plan(benchmark::State& st, const std::string& scene, const std::string& 
   st.counters["median_length_rad"] = median(lengths);
 }
 
-BENCHMARK_CAPTURE(BM_CollisionCheck, shelf, std::string("shelf"));
-BENCHMARK_CAPTURE(BM_CollisionCheck, pillars, std::string("pillars"));
+BENCHMARK_CAPTURE(BM_CollisionCheck, shelf_broadphase, std::string("shelf"), Backend::Broadphase);
+BENCHMARK_CAPTURE(BM_CollisionCheck, shelf_pairwise, std::string("shelf"), Backend::Pairwise);
+BENCHMARK_CAPTURE(BM_CollisionCheck, pillars_broadphase, std::string("pillars"), Backend::Broadphase);
+BENCHMARK_CAPTURE(BM_CollisionCheck, pillars_pairwise, std::string("pillars"), Backend::Pairwise);
 BENCHMARK_CAPTURE(BM_Clearance, shelf, std::string("shelf"));
 BENCHMARK_CAPTURE(BM_Clearance, pillars, std::string("pillars"));
 #define TRAJKIT_BENCH_PLAN(scene, planner, runs)                                                               \

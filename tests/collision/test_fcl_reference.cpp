@@ -1,5 +1,6 @@
 // FCL accuracy against independent references and documented FCL 0.7 behaviour (spec/80 §S10
-// A: G5 capsule–box distance, G8 AABB refresh, G12 continuous collision) and the Planner Arena
+// A: G5 capsule–box distance, G7 broadphase = pairwise, G8 AABB refresh, G12 continuous
+// collision) and the Planner Arena
 // log of the benchmark (§S10 F: B1 grammar, B4 success = certified).
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/geometry/shape/box.h>
@@ -138,6 +139,40 @@ TEST(FclPitfalls, ContinuousCollisionDefaultsIgnoreRotationG12) {
   EXPECT_NEAR(toc, analytic, 1e-3);
   run(fcl::CCDM_SCREW, fcl::CCDC_RAY_SHOOTING, toc);
   EXPECT_EQ(toc, -1);
+}
+
+TEST(Backends, BroadphaseAndPairwiseAgreeG7) {
+  // 5000 uniform configurations per reference scene (the spec's 20 000, reduced for CI time),
+  // unpadded and with 0.01 m padding: identical validity.
+  for (const char* scene : {"shelf", "pillars", "narrow", "bottle"}) {
+    const Scene sc = referenceProblem(scene).scene;
+    const AllowedCollisionMatrix acm = buildAcm(pumaCell(), AcmOptions{});
+    WorldOptions bo, po;
+    po.backend = Backend::Pairwise;
+    bo.robotPadding = po.robotPadding = 0.01;
+    const CollisionWorld broad(pumaCell(), sc, acm, WorldOptions{}), pair(pumaCell(), sc, acm, [] {
+      WorldOptions o;
+      o.backend = Backend::Pairwise;
+      return o;
+    }());
+    const CollisionWorld broadPadded(pumaCell(), sc, acm, bo), pairPadded(pumaCell(), sc, acm, po);
+    std::uint64_t state = 2024;
+    int valid = 0, mismatches = 0;
+    const int N = 5000;
+    for (int k = 0; k < N; ++k) {
+      VecX q(6);
+      for (int i = 0; i < 6; ++i) {
+        const JointLimits& l = pumaCell().joints[i].limits;
+        q[i] = l.q_min + (l.q_max - l.q_min) * portableUniform(state);
+      }
+      const bool b = broad.inCollision(q);
+      mismatches += b != pair.inCollision(q);
+      mismatches += broadPadded.inCollision(q, true) != pairPadded.inCollision(q, true);
+      valid += !b;
+    }
+    EXPECT_EQ(mismatches, 0) << scene;
+    EXPECT_GT(valid, N / 2) << scene;  // [VER] valid fractions 0.797, 0.782, 0.724, 0.834
+  }
 }
 
 TEST(Benchmark, PlannerArenaLogGrammarAndSuccessB1B4) {

@@ -2,6 +2,7 @@
 // spec/80 §S2.8 (never enable_signed_distance: its fallback asserts inside libfcl).
 #include "trajkit/collision/world.hpp"
 
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
@@ -12,8 +13,11 @@
 #include <fcl/narrowphase/distance.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <memory>
 #include <set>
+#include <unordered_map>
 
 #include "trajkit/core/error.hpp"
 #include "trajkit/kinematics/forward.hpp"
@@ -134,6 +138,98 @@ struct CollisionWorld::Impl {
   std::vector<std::string> warnings;
   VecX r;
   mutable std::atomic<long long> stateChecks{0}, distanceQueries{0}, exceptions{0};
+
+  // Broadphase (§S2.7): one static AABB tree of the obstacles per geometry set (unpadded,
+  // padded), built once; halfspaces (unbounded) and meshes (not inflatable: a padded mesh pair
+  // is a distance test) stay pairwise. Every FCL object carries its shape index as user_data.
+  std::uint64_t id = 0;                 ///< unique per world: the key of the thread-local query objects
+  std::vector<int> tags;                ///< tags[s] = s, the user_data targets
+  std::vector<int> treeObstacles, pairwiseObstacles;
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> envObjects, envPaddedObjects;
+  std::unique_ptr<fcl::DynamicAABBTreeCollisionManagerd> env, envPadded;
+
+  /// The moving shapes' FCL objects of the calling thread (OMPL may check from two threads).
+  struct QueryObjects {
+    std::vector<std::unique_ptr<fcl::CollisionObjectd>> plain, padded;
+  };
+  QueryObjects& queryObjects() const {
+    thread_local std::unordered_map<std::uint64_t, QueryObjects> cache;
+    const auto it = cache.find(id);
+    if (it != cache.end()) return it->second;
+    QueryObjects& q = cache[id];
+    for (int s = 0; s < robotShapes; ++s) {
+      q.plain.push_back(std::make_unique<fcl::CollisionObjectd>(shapes[s].geom));
+      q.padded.push_back(std::make_unique<fcl::CollisionObjectd>(shapes[s].padded));
+      q.plain.back()->setUserData(const_cast<int*>(&tags[s]));
+      q.padded.back()->setUserData(const_cast<int*>(&tags[s]));
+    }
+    return q;
+  }
+
+  void buildBroadphase() {
+    static std::atomic<std::uint64_t> next{1};
+    id = next++;
+    tags.resize(shapes.size());
+    for (std::size_t s = 0; s < shapes.size(); ++s) tags[s] = static_cast<int>(s);
+    env = std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>();
+    envPadded = std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>();
+    for (int o = robotShapes; o < static_cast<int>(shapes.size()); ++o) {
+      const ShapeType t = shapes[o].spec.type;
+      if (t == ShapeType::Halfspace || t == ShapeType::Mesh) {
+        pairwiseObstacles.push_back(o);
+        continue;
+      }
+      treeObstacles.push_back(o);
+      const fcl::Transform3d T = toFcl(shapes[o].spec.pose);
+      envObjects.push_back(std::make_unique<fcl::CollisionObjectd>(shapes[o].geom, T));
+      envPaddedObjects.push_back(std::make_unique<fcl::CollisionObjectd>(shapes[o].padded, T));
+      for (auto* obj : {envObjects.back().get(), envPaddedObjects.back().get()}) {
+        obj->setUserData(&tags[o]);
+        obj->computeAABB();
+      }
+      env->registerObject(envObjects.back().get());
+      envPadded->registerObject(envPaddedObjects.back().get());
+    }
+    env->setup();
+    envPadded->setup();
+  }
+
+  /// Robot–obstacle contact by the broadphase: the tree proposes AABB-overlapping obstacles,
+  /// collide() decides, as the pairwise backend does.
+  bool environmentCollision(const std::vector<Frame>& T, bool padded) const {
+    struct Data {
+      const Impl* w;
+      const std::vector<Frame>* T;
+      bool padded, hit = false;
+    } data{this, &T, padded};
+    auto callback = [](fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* p) {
+      Data& d = *static_cast<Data*>(p);
+      // The tree passes its own object first (broadphase_dynamic_AABB_tree-inl.h); identify by tag.
+      const int a = *static_cast<const int*>(o1->getUserData()), b = *static_cast<const int*>(o2->getUserData());
+      const int s = a < d.w->robotShapes ? a : b, o = a < d.w->robotShapes ? b : a;
+      d.hit = d.w->collide(s, o, *d.T, d.padded);
+      return d.hit;  // stop at the first contact
+    };
+    QueryObjects& q = queryObjects();
+    const fcl::DynamicAABBTreeCollisionManagerd& tree = padded ? *envPadded : *env;
+    for (int s = 0; s < robotShapes; ++s) {
+      if (shapes[s].link == 0) continue;  // link-0 pairs were settled at load (§S2.5)
+      const bool pairwiseShape = shapes[s].spec.type == ShapeType::Mesh && padded && shapes[s].pad > 0;
+      if (pairwiseShape) {
+        for (int o : treeObstacles)
+          if (collide(s, o, T, padded)) return true;
+      } else if (!treeObstacles.empty()) {
+        fcl::CollisionObjectd& obj = *(padded ? q.padded : q.plain)[s];
+        obj.setTransform(toFcl(T[s]));
+        obj.computeAABB();  // setTransform alone leaves the AABB stale (§S2.7)
+        tree.collide(&obj, &data, callback);
+        if (data.hit) return true;
+      }
+      for (int o : pairwiseObstacles)
+        if (collide(s, o, T, padded)) return true;
+    }
+    return false;
+  }
 
   std::vector<Frame> poses(const VecX& q) const {
     std::vector<Frame> out(shapes.size());
@@ -333,6 +429,7 @@ CollisionWorld::CollisionWorld(const Robot& robot, Scene scene, AllowedCollision
                            " could enclose a robot shape undetected (a mesh is a surface, not a solid)");
   }
   w.r = collision::displacementBound(robot);
+  w.buildBroadphase();
   w.stateChecks = 0;
   w.distanceQueries = 0;
 }
@@ -357,9 +454,18 @@ const std::vector<StaticPair>& CollisionWorld::staticPairsIgnored() const { retu
 const std::vector<std::string>& CollisionWorld::warnings() const { return impl_->warnings; }
 std::vector<Frame> CollisionWorld::shapePoses(const VecX& q) const { return impl_->poses(q); }
 
+const char* toString(Backend backend) { return backend == Backend::Broadphase ? "broadphase" : "pairwise"; }
+
 bool CollisionWorld::inCollision(const VecX& q, bool padded, CollisionReport* report) const {
   ++impl_->stateChecks;
   const std::vector<Frame> T = impl_->poses(q);
+  if (impl_->options.backend == Backend::Broadphase && !report) {
+    if (impl_->environmentCollision(T, padded)) return true;
+    for (std::size_t k = static_cast<std::size_t>(impl_->selfPairOffset); k < impl_->pairs.size(); ++k)
+      if (impl_->collide(impl_->pairs[k].a, impl_->pairs[k].b, T, padded)) return true;
+    return false;
+  }
+  // Pairwise (and whenever the first colliding pair in pair order is to be reported).
   for (const CheckedPair& p : impl_->pairs)
     if (impl_->collide(p.a, p.b, T, padded)) {
       if (report) {

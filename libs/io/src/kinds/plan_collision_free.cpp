@@ -176,7 +176,8 @@ CollisionSetup readSetup(const Value& root, const ProblemContext& context) {
   }
 
   if (auto p = root.find("planner")) {
-    p->allowKeys({"name", "params", "objective", "optimize", "time_limit", "iterations", "seed", "resolution", "motion_check"});
+    p->allowKeys({"name", "params", "objective", "optimize", "time_limit", "iterations", "seed", "resolution", "motion_check",
+                  "collision_backend"});
     if (auto x = p->find("name")) {
       r.planner = x->string();
       const auto& known = plannerNames();
@@ -212,6 +213,8 @@ CollisionSetup readSetup(const Value& root, const ProblemContext& context) {
       r.seed = static_cast<std::uint32_t>(seed);
     }
     if (auto x = p->find("resolution")) r.resolution = x->positive();
+    if (auto x = p->find("collision_backend"))
+      s.world.backend = x->choice({"broadphase", "pairwise"}) == "pairwise" ? Backend::Pairwise : Backend::Broadphase;
     if (auto x = p->find("motion_check"))
       r.motionCheck = x->choice({"discrete", "certified"}) == "certified" ? MotionCheck::Certified : MotionCheck::Discrete;
   }
@@ -369,7 +372,7 @@ void solve(const CollisionSetup& s, Output& out, bool quiet) {
                   {"motion_check", q.motionCheck == MotionCheck::Certified ? "certified" : "discrete"}};
   nlohmann::json statics = nlohmann::json::array();
   for (const StaticPair& sp : world.staticPairsIgnored()) statics.push_back({{"pair", sp.a + "|" + sp.b}, {"depth", sp.depth}});
-  r["collision"] = {{"backend", "pairwise"}, {"resolution_rad", q.resolution},
+  r["collision"] = {{"backend", toString(s.world.backend)}, {"resolution_rad", q.resolution},
                     {"longest_valid_segment_fraction", p.validSegmentFraction}, {"max_extent_rad", p.maxExtent},
                     {"r_bound", toJson(world.displacementBound())}, {"padding", s.world.robotPadding},
                     {"pairs_checked", world.pairs().size()}, {"state_checks", p.stateChecks},

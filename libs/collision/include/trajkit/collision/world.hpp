@@ -23,8 +23,16 @@ struct Scene {
   std::vector<Obstacle> obstacles;
 };
 
+/// How inCollision finds the robot–obstacle candidates (§S2.7); both give identical answers.
+enum class Backend {
+  Broadphase,  ///< a static FCL AABB tree of the obstacles, queried per moving shape (default)
+  Pairwise,    ///< every (moving shape, obstacle) pair after a bounding-sphere / box cull
+};
+const char* toString(Backend backend);
+
 struct WorldOptions {
   double robotPadding = 0;  ///< inflation of every robot shape during planning checks (§S2.6), m
+  Backend backend = Backend::Broadphase;
 };
 
 /// d(A, B): > 0 separation, < 0 minus the penetration depth (§S0). Witness points and the

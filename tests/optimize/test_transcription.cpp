@@ -5,6 +5,7 @@
 #include <set>
 
 #include "collocation_fixtures.hpp"
+#include "trajkit/core/rotation.hpp"
 #include "trajkit/optimize/collocation_functions.hpp"
 
 namespace trajkit::optimize {
@@ -77,9 +78,11 @@ joints:
 }
 
 // Central differences of g and f against the Jacobian from Jets and the analytic gradient.
-void checkDerivatives(const Transcription& tr, const Robot& robot, const ObjectiveWeights& w) {
+void checkDerivatives(const Transcription& tr, const Robot& robot, const ObjectiveWeights& w,
+                      std::vector<FrameTarget> targets = {}) {
   ObjectiveScales sc{VecX::Constant(tr.dof(), 0.3), VecX::Constant(tr.dof(), 0.7), VecX::Constant(tr.dof(), 1.3)};
   CollocationFunctions fn(tr, robot, DynamicsOptions{}, w, sc);
+  fn.setFrameTargets(std::move(targets));
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> u(-1, 1), T(0.5, 2);
   std::vector<double> z(static_cast<std::size_t>(tr.numVariables()));
@@ -117,6 +120,11 @@ TEST(CollocationFunctions, JacobianAndGradientMatchCentralDifferences) {  // T-O
     SCOPED_TRACE(static_cast<int>(s));
     checkDerivatives(Transcription(2, s, {3, 2}, {true, true}, {1}, true), robot, w);
     checkDerivatives(Transcription(2, s, {4}, {false}, {}, false), robot, w);
+    // frame rows (§O2.6): a position goal (x, y) on node 5 and a z-axis + x via on node 3
+    FrameTarget goal, via;
+    goal.target.p = Vec3(0.4, 1.1, 0), goal.position = {true, true, false}, goal.orientation = FrameTarget::Orientation::None;
+    via.target.R = rotX(0.3), via.position = {true, false, false}, via.orientation = FrameTarget::Orientation::ZAxis;
+    checkDerivatives(Transcription(2, s, {3, 2}, {true, true}, {1}, true, {{5, 2, -1}, {3, 4, 0}}), robot, w, {goal, via});
   }
 }
 

@@ -2,6 +2,8 @@
 // (spec/70 §O2.3, §O2.8, §O2.9, §O3.1). Value order mirrors Transcription::defectEntries.
 #include "trajkit/optimize/collocation_functions.hpp"
 
+#include "trajkit/core/error.hpp"
+
 namespace trajkit::optimize {
 
 CollocationFunctions::CollocationFunctions(const Transcription& tr, const Robot& robot,
@@ -11,6 +13,13 @@ CollocationFunctions::CollocationFunctions(const Transcription& tr, const Robot&
   const int n = tr.dof();
   tau_.resize(static_cast<std::size_t>(n));
   dtau_.resize(static_cast<std::size_t>(n * 3 * n));
+}
+
+void CollocationFunctions::setFrameTargets(std::vector<FrameTarget> targets) {
+  if (targets.size() != tr_.frameRows().size()) throwBadInput("collocation: one frame target per frame row block expected");
+  for (std::size_t f = 0; f < targets.size(); ++f)
+    if (frameRowCount(targets[f]) != tr_.frameRows()[f].rows) throwBadInput("collocation: frame target rows do not match the transcription");
+  frames_ = std::move(targets);
 }
 
 void CollocationFunctions::constraints(const double* z, double* g) {
@@ -49,6 +58,9 @@ void CollocationFunctions::constraints(const double* z, double* g) {
       }
     }
   }
+  for (std::size_t f = 0; f < frames_.size(); ++f)  // r_p, r_R, c_R   (§O2.6)
+    frameResidual(robot_, frames_[f], z + tr_.offset(tr_.pointOfNode(tr_.frameRows()[f].node)),
+                  g + tr_.frameRow(static_cast<int>(f)));
   int row = tr_.timeRow();
   for (int v : tr_.timedVias()) {
     double s = 0;
@@ -110,6 +122,12 @@ void CollocationFunctions::jacobian(const double* z, double* values) {
         break;
       }
     }
+  }
+  std::vector<double> r;
+  for (std::size_t f = 0; f < frames_.size(); ++f) {  // ∂r/∂q from Jets, rows × n   (§O2.9)
+    r.resize(static_cast<std::size_t>(tr_.frameRows()[f].rows));
+    frameResidual(robot_, frames_[f], z + tr_.offset(tr_.pointOfNode(tr_.frameRows()[f].node)), r.data(),
+                  values + tr_.frameValue(static_cast<int>(f)));
   }
   double* v = values + tr_.timeValue();
   for (int vv : tr_.timedVias())

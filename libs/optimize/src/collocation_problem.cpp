@@ -16,6 +16,22 @@ std::vector<VecX> waypoints(const CollocationProblem& p) {
   return w;
 }
 
+void guessFrameWaypoints(CollocationProblem& p) {
+  VecX prev = p.start.q;
+  const auto guess = [&](const FrameTarget& t, const std::string& what) {
+    try {
+      return frameGuess(*p.robot, t, prev, p.limits.q_min, p.limits.q_max);
+    } catch (const Error& e) {
+      throwNumerical(what + ": " + e.message());
+    }
+  };
+  for (std::size_t v = 0; v < p.vias.size(); ++v) {
+    if (p.vias[v].frame) p.vias[v].q = guess(*p.vias[v].frame, "vias[" + std::to_string(v) + "]");
+    prev = p.vias[v].q;
+  }
+  if (p.goal.frame) p.goal.q = guess(*p.goal.frame, "goal");
+}
+
 namespace {
 
 [[noreturn]] void fail(const std::string& key, const std::string& message) {
@@ -63,7 +79,12 @@ bool isRest(const std::optional<VecX>& qd) { return qd && qd->isZero(0); }
 }  // namespace
 
 double kinematicMinimumTime(const CollocationProblem& p) {
-  const std::vector<VecX> w = waypoints(p);
+  // Frame waypoints are skipped: the distance between the joint waypoints around them is at
+  // most the travel through them (triangle inequality), so the bound stays valid.
+  std::vector<VecX> w{p.start.q};
+  for (const Via& v : p.vias)
+    if (!v.frame) w.push_back(v.q);
+  if (!p.goal.frame) w.push_back(p.goal.q);
   double T = 0;
   for (int i = 0; i < p.dof(); ++i) {
     double travel = 0;
@@ -98,9 +119,11 @@ std::vector<std::string> checkWellPosed(const CollocationProblem& p) {
 
   const bool startRest = isRest(p.start.qd), goalRest = isRest(p.goal.qd);
   checkState(p, p.start.q, "start", startRest);
-  checkState(p, p.goal.q, "goal", goalRest);
+  // A frame goal's or via's q is only the initial guess (within the limits by construction);
+  // its static feasibility is up to the solver.
+  if (!p.goal.frame) checkState(p, p.goal.q, "goal", goalRest);
   for (std::size_t v = 0; v < p.vias.size(); ++v)
-    checkState(p, p.vias[v].q, "vias[" + std::to_string(v) + "]", p.vias[v].stop);
+    if (!p.vias[v].frame) checkState(p, p.vias[v].q, "vias[" + std::to_string(v) + "]", p.vias[v].stop);
   const auto checkVel = [&](const std::optional<VecX>& x, const VecX& lim, const std::string& key) {
     if (!x) return;
     if (x->size() != n) fail(key, "expected " + std::to_string(n) + " values, got " + std::to_string(x->size()));

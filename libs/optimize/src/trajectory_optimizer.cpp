@@ -93,8 +93,8 @@ std::string num(double v, int precision = 6) {
 class CollocationNlp final : public SparseNlp {
  public:
   CollocationNlp(const CollocationProblem& p, const Transcription& tr, CollocationFunctions& fn, const TimeLayout& tl,
-                 std::vector<double> start)
-      : p_(p), tr_(tr), fn_(fn), tl_(tl), start_(std::move(start)) {}
+                 std::vector<double> start, std::vector<FrameTarget> targets)
+      : p_(p), tr_(tr), fn_(fn), tl_(tl), start_(std::move(start)), targets_(std::move(targets)) {}
 
   int numVariables() const override { return tr_.numVariables(); }
   int numConstraints() const override { return tr_.numConstraints(); }
@@ -126,7 +126,7 @@ class CollocationNlp final : public SparseNlp {
     const auto fix = [&](int node, const BoundaryState& s) {
       const int pt = tr_.pointOfNode(node);
       for (int i = 0; i < n; ++i) {
-        xl[tr_.qIndex(pt, i)] = xu[tr_.qIndex(pt, i)] = s.q[i];
+        if (!s.frame) xl[tr_.qIndex(pt, i)] = xu[tr_.qIndex(pt, i)] = s.q[i];  // a frame: rows, q free
         if (s.qd) xl[tr_.qdIndex(pt, i)] = xu[tr_.qdIndex(pt, i)] = (*s.qd)[i];
         if (s.qdd) xl[tr_.qddIndex(pt, i)] = xu[tr_.qddIndex(pt, i)] = (*s.qdd)[i];
       }
@@ -134,12 +134,14 @@ class CollocationNlp final : public SparseNlp {
     fix(0, p_.start);
     fix(tr_.numIntervals(), p_.goal);
     for (std::size_t v = 0; v < p_.vias.size(); ++v) {
-      BoundaryState s{p_.vias[v].q, std::nullopt, std::nullopt};
+      BoundaryState s{p_.vias[v].q, std::nullopt, std::nullopt, p_.vias[v].frame};
       if (p_.vias[v].stop) s.qd = VecX::Zero(n);
       fix(tr_.firstNode(static_cast<int>(v) + 1), s);
     }
     std::fill(gl, gl + tr_.timeRow(), 0.0);
     std::fill(gu, gu + tr_.timeRow(), 0.0);
+    for (std::size_t f = 0; f < targets_.size(); ++f)  // equalities, tolerance bands, safeguards (§O2.6)
+      frameRowBounds(targets_[f], gl + tr_.frameRow(static_cast<int>(f)), gu + tr_.frameRow(static_cast<int>(f)));
     int row = tr_.timeRow();
     for (double t : tl_.timed_values) gl[row] = gu[row] = t, ++row;
     if (tl_.total_row) gl[row] = tl_.total_lo, gu[row] = tl_.total_hi;
@@ -187,6 +189,7 @@ class CollocationNlp final : public SparseNlp {
   CollocationFunctions& fn_;
   const TimeLayout& tl_;
   std::vector<double> start_;
+  std::vector<FrameTarget> targets_;
 };
 
 /// Times of every point for phase durations T_φ.
@@ -278,9 +281,21 @@ CollocationResult solveTrajectory(const CollocationProblem& p, const SolverOptio
 
   const TimeLayout tl = layoutTime(p);
   const std::vector<int> Nphi = allocateIntervals(p, guess.phase_durations);
-  const Transcription tr(n, p.scheme, Nphi, tl.free, tl.timed_vias, tl.total_row);
+  // Tool-frame rows: the goal's on node N, then each frame via's on its node (§O2.6, §O2.7).
+  std::vector<FrameTarget> targets;
+  std::vector<FrameRowSet> frameSets;
+  const int Ntotal = std::accumulate(Nphi.begin(), Nphi.end(), 0);
+  if (p.goal.frame) targets.push_back(*p.goal.frame), frameSets.push_back({Ntotal, frameRowCount(*p.goal.frame), -1});
+  for (std::size_t v = 0, node = 0; v < p.vias.size(); ++v) {
+    node += static_cast<std::size_t>(Nphi[v]);
+    if (p.vias[v].frame)
+      targets.push_back(*p.vias[v].frame),
+          frameSets.push_back({static_cast<int>(node), frameRowCount(*p.vias[v].frame), static_cast<int>(v)});
+  }
+  const Transcription tr(n, p.scheme, Nphi, tl.free, tl.timed_vias, tl.total_row, frameSets);
   const ObjectiveScales scales = objectiveScales(p, guess);
   CollocationFunctions fn(tr, *p.robot, p.dynamics, p.objective, scales);
+  fn.setFrameTargets(targets);
 
   // Starting point: the guess sampled at the mesh, phase by phase (a time warp maps the
   // guess's phases onto the NLP's start durations, §O5.1 item 3).
@@ -310,7 +325,7 @@ CollocationResult solveTrajectory(const CollocationProblem& p, const SolverOptio
     }
   }
 
-  CollocationNlp nlp(p, tr, fn, tl, z);
+  CollocationNlp nlp(p, tr, fn, tl, z, targets);
   SolverOptions o = options;
   o.hessian = Hessian::LimitedMemory;
   // hessian: auto with no time term would be the exact Hessian (§O2.10), which collocation
@@ -354,6 +369,14 @@ CollocationResult solveTrajectory(const CollocationProblem& p, const SolverOptio
     if (p.scheme == Scheme::HermiteSimpson) r.point_phase[static_cast<std::size_t>(tr.midpointOf(k))] = phi;
   }
 
+  // Tool-frame errors at the returned nodes.
+  if (p.goal.frame) r.goal_frame_error = frameError(*p.robot, *p.goal.frame, r.q.row(tr.pointOfNode(tr.numIntervals())).transpose());
+  for (std::size_t v = 0; v < p.vias.size(); ++v)
+    r.via_frame_errors.push_back(p.vias[v].frame ? std::optional<FrameError>(frameError(
+                                                       *p.robot, *p.vias[v].frame,
+                                                       r.q.row(tr.pointOfNode(tr.firstNode(static_cast<int>(v) + 1))).transpose()))
+                                                 : std::nullopt);
+
   // Residuals and the largest violations at the returned point (§O5.4).
   std::vector<double> g(static_cast<std::size_t>(tr.numConstraints()));
   fn.constraints(x.data(), g.data());
@@ -366,11 +389,12 @@ CollocationResult solveTrajectory(const CollocationProblem& p, const SolverOptio
     const double v = std::max(gl[u] - g[u], g[u] - gu[u]);
     const RowInfo info = tr.rowInfo(row);
     if (info.kind == RowKind::Dynamics) L.max_dynamics_residual = std::max(L.max_dynamics_residual, std::abs(g[u]));
-    else if (info.kind != RowKind::ViaTime && info.kind != RowKind::TotalTime) L.max_defect = std::max(L.max_defect, std::abs(g[u]));
+    else if (info.kind != RowKind::ViaTime && info.kind != RowKind::TotalTime && info.kind != RowKind::Frame) L.max_defect = std::max(L.max_defect, std::abs(g[u]));
     if (v <= 0) continue;
     Violation w;
     w.kind = info.kind == RowKind::Dynamics ? "dynamics" : info.kind == RowKind::ViaTime ? "via time"
-             : info.kind == RowKind::TotalTime ? "duration" : "defect";
+             : info.kind == RowKind::TotalTime ? "duration"
+             : info.kind == RowKind::Frame ? (info.via < 0 ? "goal frame" : "via frame") : "defect";
     w.joint = info.joint;
     w.point = info.point;
     w.t = info.point >= 0 ? r.point_times[static_cast<std::size_t>(info.point)] : kNaN;

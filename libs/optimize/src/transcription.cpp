@@ -8,9 +8,10 @@
 namespace trajkit::optimize {
 
 Transcription::Transcription(int dof, Scheme scheme, std::vector<int> phase_intervals,
-                             std::vector<bool> free_time, std::vector<int> timed_vias, bool total_time_row)
+                             std::vector<bool> free_time, std::vector<int> timed_vias, bool total_time_row,
+                             std::vector<FrameRowSet> frame_rows)
     : n_(dof), scheme_(scheme), phase_N_(std::move(phase_intervals)), free_(std::move(free_time)),
-      timed_vias_(std::move(timed_vias)), total_row_(total_time_row) {
+      timed_vias_(std::move(timed_vias)), total_row_(total_time_row), frame_sets_(std::move(frame_rows)) {
   if (n_ < 1 || phase_N_.empty() || free_.size() != phase_N_.size())
     throwBadInput("transcription: needs n >= 1 and one interval count and time flag per phase");
   for (int N : phase_N_)
@@ -50,6 +51,14 @@ void Transcription::build() {
     defectEntries(k);
   }
   dynamics(pointOfNode(N_));
+  frame_row_.clear(), frame_val_.clear();
+  for (const FrameRowSet& f : frame_sets_) {  // goal/via rows: dense in q of the node   (§O2.8)
+    if (f.node < 0 || f.node > N_ || f.rows < 1) throwBadInput("transcription: frame rows on a node that does not exist");
+    frame_row_.push_back(m_);
+    frame_val_.push_back(jacobianNonzeros());
+    for (int r = 0; r < f.rows; ++r, ++m_)
+      for (int j = 0; j < n_; ++j) rows_.push_back(m_), cols_.push_back(qIndex(pointOfNode(f.node), j));
+  }
   time_row_ = m_;
   time_val_ = jacobianNonzeros();
   for (int v : timed_vias_) {
@@ -100,6 +109,14 @@ void Transcription::defectEntries(int k) {
 
 RowInfo Transcription::rowInfo(int row) const {
   RowInfo info;
+  for (std::size_t f = 0; f < frame_sets_.size(); ++f)
+    if (row >= frame_row_[f] && row < frame_row_[f] + frame_sets_[f].rows) {
+      info.kind = RowKind::Frame;
+      info.joint = row - frame_row_[f];
+      info.point = pointOfNode(frame_sets_[f].node);
+      info.via = frame_sets_[f].via;
+      return info;
+    }
   if (row >= time_row_) {
     const int r = row - time_row_;
     if (r < static_cast<int>(timed_vias_.size())) {
@@ -152,6 +169,7 @@ std::uint64_t Transcription::structureHash() const {
   mix(static_cast<std::int64_t>(timed_vias_.size()));
   for (int v : timed_vias_) mix(v);
   mix(total_row_ ? 1 : 0);
+  for (const FrameRowSet& f : frame_sets_) mix(f.node), mix(f.rows), mix(f.via);
   mix(m_);
   mix(jacobianNonzeros());
   return h;

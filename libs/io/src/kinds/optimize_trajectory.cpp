@@ -50,6 +50,36 @@ std::optional<VecX> readRate(const std::optional<Value>& v, int n, bool allowFre
   return v->vector(n);
 }
 
+/// A tool-frame target (§O2.6, §O9.1): `frame` (T_BE′ in the base frame), `tool` (T_mE′,
+/// default the robot's), `match` (subset of x, y, z plus at most one of rot | z_axis; default
+/// [x, y, z, rot]), `tolerance: {position, orientation}` (default 0: equalities).
+FrameTarget readFrameTarget(const Value& v, const Robot& robot) {
+  FrameTarget t;
+  t.target = v.at("frame", "").frame();
+  t.tool = v.has("tool") ? v.at("tool", "").frame() : robot.tool;
+  if (auto m = v.find("match")) {
+    t.position = {false, false, false};
+    t.orientation = FrameTarget::Orientation::None;
+    for (const Value& item : m->list(1)) {
+      const std::string c = item.choice({"x", "y", "z", "rot", "z_axis"});
+      if (c == "rot" || c == "z_axis") {
+        if (t.orientation != FrameTarget::Orientation::None) item.fail("match takes at most one of rot | z_axis");
+        t.orientation = c == "rot" ? FrameTarget::Orientation::Full : FrameTarget::Orientation::ZAxis;
+      } else {
+        bool& b = t.position[static_cast<std::size_t>(c[0] - 'x')];
+        if (b) item.fail("'" + c + "' is listed twice");
+        b = true;
+      }
+    }
+  }
+  if (auto tol = v.find("tolerance")) {
+    tol->allowKeys({"position", "orientation"});
+    if (auto x = tol->find("position")) t.position_tol = x->nonNegative();
+    if (auto x = tol->find("orientation")) t.orientation_tol = x->nonNegative();
+  }
+  return t;
+}
+
 BoundaryState readState(const Value& v, int n, KeyLocations& keys, const std::string& key) {
   v.allowKeys({"q", "qd", "qdd"});
   BoundaryState s;
@@ -137,15 +167,43 @@ Setup parse(const Value& root, const ProblemContext& context) {
   }
 
   p.start = readState(root.at("start", "the start state {q: [...], qd: 0, qdd: free}"), n, keys, "start");
-  p.goal = readState(root.at("goal", "the goal state {q: [...], qd: 0, qdd: free}"), n, keys, "goal");
+  {
+    const Value goal = root.at("goal", "the goal state {q: [...] | frame: FRAME, qd: 0, qdd: free}");
+    if (goal.has("q") == goal.has("frame"))
+      goal.fail("expected exactly one of 'q' (a joint vector) or 'frame' (the tool frame T_BE in the base frame)");
+    if (goal.has("q")) {
+      for (const char* k : {"tool", "match", "tolerance", "branch"})
+        if (goal.has(k)) goal.at(k, "").fail(std::string("'") + k + "' applies to a 'frame' goal only");
+      p.goal = readState(goal, n, keys, "goal");
+    } else {
+      goal.allowKeys({"frame", "tool", "match", "tolerance", "branch", "qd", "qdd"});
+      if (auto b = goal.find("branch")) b->choice({"auto"});
+      p.goal.frame = readFrameTarget(goal, s.robot);
+      p.goal.q = p.start.q;
+      p.goal.qd = readRate(goal.find("qd"), n, true, VecX::Zero(n));
+      p.goal.qdd = readRate(goal.find("qdd"), n, true, std::nullopt);
+      keys.add("goal", goal);
+      keys.add("goal.q", goal.at("frame", ""));
+      if (auto x = goal.find("qd")) keys.add("goal.qd", *x);
+      if (auto x = goal.find("qdd")) keys.add("goal.qdd", *x);
+    }
+  }
   if (auto vias = root.find("vias")) {
     const std::vector<Value> items = vias->list();
     for (std::size_t k = 0; k < items.size(); ++k) {
       const Value& v = items[k];
       const std::string key = "vias[" + std::to_string(k) + "]";
-      v.allowKeys({"q", "time", "stop", "intervals"});
+      v.allowKeys({"q", "frame", "tool", "match", "tolerance", "time", "stop", "intervals"});
+      if (v.has("q") == v.has("frame"))
+        v.fail("expected exactly one of 'q' (a joint vector) or 'frame' (the tool frame T_BE in the base frame)");
       Via via;
-      via.q = v.at("q", "the via's joint positions").angles(n);
+      if (v.has("q")) {
+        for (const char* k : {"tool", "match", "tolerance"})
+          if (v.has(k)) v.at(k, "").fail(std::string("'") + k + "' applies to a 'frame' via only");
+        via.q = v.at("q", "the via's joint positions").angles(n);
+      } else {
+        via.frame = readFrameTarget(v, s.robot);
+      }
       if (auto t = v.find("time"); t && !(t->isScalar() && t->string() == "free")) via.time = t->positive();
       if (auto x = v.find("stop")) via.stop = x->boolean();
       if (auto x = v.find("intervals")) {
@@ -153,7 +211,7 @@ Setup parse(const Value& root, const ProblemContext& context) {
         if (*via.intervals < 1) x->fail("expected at least 1 interval");
       }
       keys.add(key, v);
-      keys.add(key + ".q", v.at("q", ""));
+      keys.add(key + ".q", v.at(v.has("q") ? "q" : "frame", ""));
       if (auto t = v.find("time")) keys.add(key + ".time", *t);
       p.vias.push_back(via);
     }
@@ -309,6 +367,7 @@ Setup parse(const Value& root, const ProblemContext& context) {
 
   p.robot = &s.robot;
   try {
+    guessFrameWaypoints(p);
     s.warnings = checkWellPosed(p);
   } catch (const Error& e) {
     keys.rethrow(e);
@@ -382,8 +441,24 @@ void writeResult(const Setup& s, const CollocationProblem& p, const CollocationR
                  {"qdd_max_abs", toJson(L.qdd_max_abs)},
                  {"saturated_points", {{"tau", L.saturated_tau}, {"qd", L.saturated_qd}}},
                  {"exceeded_between_points", L.exceeded_between_points}};
-  j["boundary"] = {{"max_node_mismatch", L.max_node_mismatch}, {"max_defect", L.max_defect},
+  const auto frameJson = [](const std::optional<FrameError>& e, bool position) -> nlohmann::json {
+    const double x = !e ? std::nan("") : position ? e->position : e->orientation;
+    return std::isnan(x) ? nlohmann::json() : nlohmann::json(x);
+  };
+  j["boundary"] = {{"goal_position_error_m", frameJson(r.goal_frame_error, true)},
+                   {"goal_orientation_error_rad", frameJson(r.goal_frame_error, false)},
+                   {"max_node_mismatch", L.max_node_mismatch}, {"max_defect", L.max_defect},
                    {"max_dynamics_residual", L.max_dynamics_residual}};
+  if (!p.vias.empty()) {
+    nlohmann::json vias = nlohmann::json::array();
+    double t = 0;
+    for (std::size_t v = 0; v < p.vias.size(); ++v) {
+      t += r.phase_durations[v];
+      vias.push_back({{"time", t}, {"position_error_m", frameJson(r.via_frame_errors[v], true)},
+                      {"orientation_error_rad", frameJson(r.via_frame_errors[v], false)}});
+    }
+    j["vias"] = vias;
+  }
   j["initial_guess"] = {{"source", r.guess_source}, {"T0", r.guess_duration}, {"time_scale", r.guess_time_scale}};
   nlohmann::json viol = nlohmann::json::array();
   for (const Violation& v : sm.worst)

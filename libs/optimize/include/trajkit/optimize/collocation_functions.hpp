@@ -21,8 +21,10 @@ class CollocationFunctions {
                        const ObjectiveWeights& weights, const ObjectiveScales& scales, int jet_size = 0);
 
   const Transcription& transcription() const { return tr_; }
+  /// The tool-frame targets of the transcription's frame row blocks, in the same order.
+  void setFrameTargets(std::vector<FrameTarget> targets);
 
-  /// g(z): dynamics rows tau − ID, defects, then Σ_{φ<v} T_φ per timed via and Σ T_φ.
+  /// g(z): dynamics rows tau − ID, defects, frame rows, then Σ_{φ<v} T_φ per timed via and Σ T_φ.
   void constraints(const double* z, double* g);
   /// Jacobian values in the order of Transcription::jacobianRows/Cols.
   void jacobian(const double* z, double* values);
@@ -42,6 +44,7 @@ class CollocationFunctions {
   ObjectiveScales scales_;
   InverseDynamicsJacobian id_;
   std::vector<double> tau_, dtau_;
+  std::vector<FrameTarget> frames_;
 };
 
 }  // namespace trajkit::optimize

@@ -9,6 +9,7 @@
 #include "trajkit/core/types.hpp"
 #include "trajkit/dynamics/options.hpp"
 #include "trajkit/model/robot.hpp"
+#include "trajkit/optimize/frame_target.hpp"
 #include "trajkit/optimize/limits.hpp"
 
 namespace trajkit::optimize {
@@ -28,19 +29,21 @@ enum class Normalise {
   None,    ///< all weights 1 (SI units)
 };
 
-/// A boundary state: q given; qd and qdd each given or free (nullopt).
+/// A boundary state: q given (or a tool frame, goal only); qd and qdd each given or free (nullopt).
 struct BoundaryState {
-  VecX q;
+  VecX q;                   ///< with `frame`: the initial guess of q (guessFrameWaypoints), not a constraint
   std::optional<VecX> qd;   ///< default rest (set to zero by the caller); nullopt = free
   std::optional<VecX> qdd;  ///< nullopt = free (the default)
+  std::optional<FrameTarget> frame;  ///< a tool-frame goal (§O2.6) instead of fixed q
 };
 
-/// A joint-space via point, on the node shared by two phases (§O2.7).
+/// A via point on the node shared by two phases (§O2.7): a joint vector, or a tool frame.
 struct Via {
-  VecX q;
+  VecX q;                        ///< with `frame`: the initial guess of q, not a constraint
   std::optional<double> time;    ///< passage time from the start, s; nullopt = free
   bool stop = false;             ///< q̇ = 0 at the via
   std::optional<int> intervals;  ///< intervals of the phase arriving at this via
+  std::optional<FrameTarget> frame;  ///< a tool-frame via (FK rows) instead of fixed q
 };
 
 struct TimeSpec {
@@ -82,8 +85,12 @@ struct CollocationProblem {
   int numPhases() const { return static_cast<int>(vias.size()) + 1; }
 };
 
-/// The waypoints q_start, vias, q_goal in order.
+/// The waypoints q_start, vias, q_goal in order (for frame targets: their guessed q).
 std::vector<VecX> waypoints(const CollocationProblem& problem);
+
+/// Fills q of every frame via and of a frame goal by frameGuess from the previous waypoint
+/// (§O5.1 item 1). Throws Numerical naming the via or goal that no joint vector reaches.
+void guessFrameWaypoints(CollocationProblem& problem);
 
 /// Well-posedness (§O3.2) and pre-solve checks (§O5.3): sizes and limits, states inside the
 /// joint limits, static feasibility at rest states (|g(q)| within the torque limits), fixed T ≥

@@ -9,6 +9,7 @@
 //   CollocationResult r = solveTrajectory(p, SolverOptions{}, g);
 //   if (succeeded(r.summary.status)) use(r.sample(0.001));
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,10 @@ struct CollocationResult {
   double guess_duration = 0;  ///< T⁰ after time scaling
   double guess_time_scale = 1;
   bool exact_hessian = false;
+  /// Tool-frame errors at the returned q (position m, orientation rad): the goal's (if a frame
+  /// goal) and one entry per via (nullopt for joint vias).
+  std::optional<FrameError> goal_frame_error;
+  std::vector<std::optional<FrameError>> via_frame_errors;
 
   /// The collocation interpolant (§O2.12) at every multiple of dt and at every node time,
   /// with τ = ID(q, q̇, q̈) recomputed at the samples.

@@ -7,6 +7,7 @@
 //   point order: (T), (LA): point p = node k; (HS): node k = point 2k, midpoint k = point 2k+1.
 //   rows, for k = 0..N−1: dynamics of node k, [HS] dynamics of midpoint k, defects of interval k
 //         (T, LA: q then qd rows, 2n; HS: ι^q, ι^qd, σ^q, σ^qd, 4n); then dynamics of node N;
+//         then the frame rows of tool-frame goals/vias (n dense entries each, in q of their node);
 //         then the time rows (one per timed via, then the total-duration row if any).
 #include <cstdint>
 #include <vector>
@@ -15,10 +16,11 @@
 
 namespace trajkit::optimize {
 
-enum class RowKind { Dynamics, DefectQ, DefectQd, HermiteQ, HermiteQd, ViaTime, TotalTime };
+enum class RowKind { Dynamics, DefectQ, DefectQd, HermiteQ, HermiteQd, Frame, ViaTime, TotalTime };
 
 /// What a constraint row means (for violation reports): joint and point 0-based, interval the
-/// interval of a defect row, via the via of a ViaTime row (0-based), −1 where not applicable.
+/// interval of a defect row, via the via of a ViaTime or Frame row (0-based; −1 for the goal's
+/// frame rows), −1 where not applicable. `joint` of a Frame row is its row within the target.
 struct RowInfo {
   RowKind kind = RowKind::Dynamics;
   int joint = -1;
@@ -27,13 +29,21 @@ struct RowInfo {
   int via = -1;
 };
 
+/// A block of frame rows (§O2.6): `rows` rows dense in q of global node `node`; `via` as in RowInfo.
+struct FrameRowSet {
+  int node = 0;
+  int rows = 0;
+  int via = -1;
+};
+
 class Transcription {
  public:
   /// `phase_intervals[φ]` = N_φ ≥ 1; `free_time[φ]` = T_φ is a variable (else fixed by bounds).
   /// `timed_vias`: indices v (1-based phase boundaries) with a given passage time Σ_{φ<v} T_φ = t_v.
   /// `total_time_row`: add the row Σ_φ T_φ (bounds set by the caller).
+  /// `frame_rows`: the tool-frame row blocks, in order (goal first, then vias).
   Transcription(int dof, Scheme scheme, std::vector<int> phase_intervals, std::vector<bool> free_time,
-                std::vector<int> timed_vias, bool total_time_row);
+                std::vector<int> timed_vias, bool total_time_row, std::vector<FrameRowSet> frame_rows = {});
 
   int dof() const { return n_; }
   Scheme scheme() const { return scheme_; }
@@ -74,6 +84,10 @@ class Transcription {
   /// interval's defect rows.
   int dynamicsValue(int point) const { return dyn_val_[static_cast<std::size_t>(point)]; }
   int defectValue(int interval) const { return def_val_[static_cast<std::size_t>(interval)]; }
+  const std::vector<FrameRowSet>& frameRows() const { return frame_sets_; }
+  /// First row and first Jacobian value of frame row block f (rows × n entries, row-major).
+  int frameRow(int f) const { return frame_row_[static_cast<std::size_t>(f)]; }
+  int frameValue(int f) const { return frame_val_[static_cast<std::size_t>(f)]; }
   int timeRow() const { return time_row_; }  ///< first time row (timed vias, then total)
   int timeValue() const { return time_val_; }
 
@@ -92,6 +106,8 @@ class Transcription {
   std::vector<bool> free_;
   std::vector<int> timed_vias_;
   bool total_row_;
+  std::vector<FrameRowSet> frame_sets_;
+  std::vector<int> frame_row_, frame_val_;
   int P_ = 0, N_ = 0, m_ = 0;
   std::vector<int> first_node_, interval_phase_;
   std::vector<int> dyn_row_, def_row_, dyn_val_, def_val_;

@@ -188,3 +188,31 @@ TEST(CollocationReference, JointViaWithGivenAndFreeTime) {  // T-O16
 
 }  // namespace
 }  // namespace trajkit::optimize
+
+namespace trajkit::optimize {
+namespace {
+
+TEST(CollocationReference, ForwardDynamicsFormGivesTheInverseFormsOptimum) {  // T-O12 on R-P2
+  const Robot robot = testing::pendulum();
+  const double pi = std::acos(-1.0);
+  for (Scheme s : {Scheme::Trapezoidal, Scheme::HermiteSimpson}) {
+    CollocationProblem p = testing::restToRest(robot, testing::vec1(-pi / 2), testing::vec1(pi / 2));
+    p.limits.tau_max = testing::vec1(10), p.limits.tau_min = testing::vec1(-10);
+    p.limits.qdd_max = testing::vec1(200);  // inactive, but exercises the FD q̈-limit rows
+    p.scheme = s;
+    p.intervals = 50;
+    const CollocationResult id = solveTrajectory(p, SolverOptions{}, fromPlanner(p, BlendKind::Quartic));
+    p.form = DynamicsForm::Forward;
+    checkWellPosed(p);
+    const CollocationResult fd = solveTrajectory(p, SolverOptions{}, fromPlanner(p, BlendKind::Quartic));
+    ASSERT_EQ(id.summary.status, Status::Optimal);
+    ASSERT_EQ(fd.summary.status, Status::Optimal) << fd.summary.message;
+    EXPECT_NEAR(fd.duration, id.duration, 1e-5 * id.duration);
+    EXPECT_NEAR(fd.duration, s == Scheme::Trapezoidal ? 0.6621925058 : 0.6621045985, 1e-6);  // §O7 R-P2, N = 50
+    EXPECT_LE(fd.limits.max_defect, 1e-6);
+    EXPECT_EQ(fd.transcription.variables, 1 + 3 * (s == Scheme::Trapezoidal ? 51 : 101));
+  }
+}
+
+}  // namespace
+}  // namespace trajkit::optimize

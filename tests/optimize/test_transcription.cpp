@@ -45,9 +45,21 @@ TEST(Transcription, SizesMatchTheFormulas) {  // T-O1
   }
 }
 
+TEST(Transcription, ForwardFormSizes) {  // T-O1, §O2.8 FD form: (T) ζ^qd rows 6n + f, q̈ rows 3n
+  const int n = 6, N = 10;
+  const Transcription tr(n, Scheme::Trapezoidal, {N}, {true}, {}, false, {}, DynamicsForm::Forward, true);
+  EXPECT_EQ(tr.numVariables(), 1 + 3 * n * (N + 1));
+  EXPECT_EQ(tr.numConstraints(), (N + 1) * n + N * 2 * n);
+  EXPECT_EQ(tr.jacobianNonzeros(), (N + 1) * n * 3 * n + N * n * 5 + N * n * (6 * n + 1));
+  const Transcription plain(n, Scheme::Trapezoidal, {N}, {true}, {}, false, {}, DynamicsForm::Forward, false);
+  EXPECT_EQ(plain.numConstraints(), N * 2 * n);
+  EXPECT_NE(plain.structureHash(), tr.structureHash());
+}
+
 TEST(Transcription, PatternHasNoDuplicatesAndHashTracksStructure) {  // T-O2
-  for (Scheme s : {Scheme::Trapezoidal, Scheme::HermiteSimpson, Scheme::LinearAcceleration}) {
-    const Transcription tr(3, s, {4, 3, 5}, {true, false, true}, {1}, true);
+  for (Scheme s : {Scheme::Trapezoidal, Scheme::HermiteSimpson, Scheme::LinearAcceleration})
+  for (DynamicsForm form : {DynamicsForm::Inverse, DynamicsForm::Forward}) {
+    const Transcription tr(3, s, {4, 3, 5}, {true, false, true}, {1}, true, {{12, 2, -1}}, form, true);
     std::set<std::pair<int, int>> seen;
     for (int k = 0; k < tr.jacobianNonzeros(); ++k) {
       const int r = tr.jacobianRows()[static_cast<std::size_t>(k)], c = tr.jacobianCols()[static_cast<std::size_t>(k)];
@@ -125,6 +137,11 @@ TEST(CollocationFunctions, JacobianAndGradientMatchCentralDifferences) {  // T-O
     goal.target.p = Vec3(0.4, 1.1, 0), goal.position = {true, true, false}, goal.orientation = FrameTarget::Orientation::None;
     via.target.R = rotX(0.3), via.position = {true, false, false}, via.orientation = FrameTarget::Orientation::ZAxis;
     checkDerivatives(Transcription(2, s, {3, 2}, {true, true}, {1}, true, {{5, 2, -1}, {3, 4, 0}}), robot, w, {goal, via});
+    // FD form (§O2.4): q̈ = FD(q, qd, tau) inside the defects, with and without q̈-limit rows
+    ObjectiveWeights wf = w;
+    wf.jerk = wf.acceleration = wf.reg_jerk = 0;
+    checkDerivatives(Transcription(2, s, {3, 2}, {true, true}, {1}, true, {}, DynamicsForm::Forward, true), robot, wf);
+    checkDerivatives(Transcription(2, s, {4}, {false}, {}, false, {}, DynamicsForm::Forward, false), robot, wf);
   }
 }
 

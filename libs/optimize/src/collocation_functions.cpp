@@ -9,10 +9,24 @@ namespace trajkit::optimize {
 CollocationFunctions::CollocationFunctions(const Transcription& tr, const Robot& robot,
                                            const DynamicsOptions& dynamics, const ObjectiveWeights& weights,
                                            const ObjectiveScales& scales, int jet_size)
-    : tr_(tr), robot_(robot), weights_(weights), scales_(scales), id_(robot, dynamics, jet_size) {
+    : tr_(tr), robot_(robot), weights_(weights), scales_(scales), id_(robot, dynamics, jet_size, tr.forward()) {
   const int n = tr.dof();
   tau_.resize(static_cast<std::size_t>(n));
   dtau_.resize(static_cast<std::size_t>(n * 3 * n));
+  if (tr.forward()) {
+    acc_.resize(static_cast<std::size_t>(tr.numPoints() * n));
+    dacc_.resize(static_cast<std::size_t>(tr.numPoints() * n * 3 * n));
+  }
+}
+
+void CollocationFunctions::forwardAccelerations(const double* z, bool derivatives) {
+  const int n = tr_.dof();
+  for (int p = 0; p < tr_.numPoints(); ++p) {  // q̈_p = FD(q_p, qd_p, tau_p)   (§O2.4 FD form)
+    const double* b = z + tr_.offset(p);
+    double* a = acc_.data() + p * n;
+    if (derivatives) id_.evaluate(b, b + n, b + 2 * n, a, dacc_.data() + p * n * 3 * n);
+    else id_.value(b, b + n, b + 2 * n, a);
+  }
 }
 
 void CollocationFunctions::setFrameTargets(std::vector<FrameTarget> targets) {
@@ -24,7 +38,12 @@ void CollocationFunctions::setFrameTargets(std::vector<FrameTarget> targets) {
 
 void CollocationFunctions::constraints(const double* z, double* g) {
   const int n = tr_.dof();
-  for (int p = 0; p < tr_.numPoints(); ++p) {  // e_p = tau_p − ID(q_p, qd_p, qdd_p)   (§O2.4)
+  if (tr_.forward()) {
+    forwardAccelerations(z, false);
+    for (int p = 0; p < tr_.numPoints() && tr_.hasDynamicsRows(); ++p)  // q̈-limit rows
+      for (int i = 0; i < n; ++i) g[tr_.dynamicsRow(p) + i] = acc_[static_cast<std::size_t>(p * n + i)];
+  }
+  for (int p = 0; p < tr_.numPoints() && !tr_.forward(); ++p) {  // e_p = tau_p − ID(q_p, qd_p, qdd_p)   (§O2.4)
     const double* b = z + tr_.offset(p);
     id_.value(b, b + n, b + 2 * n, tau_.data());
     double* e = g + tr_.dynamicsRow(p);
@@ -35,8 +54,9 @@ void CollocationFunctions::constraints(const double* z, double* g) {
     const double* A = z + tr_.offset(tr_.pointOfNode(k));
     const double* B = z + tr_.offset(tr_.pointOfNode(k + 1));
     double* r = g + tr_.defectRow(k);
+    const int pa = tr_.pointOfNode(k), pb = tr_.pointOfNode(k + 1);
     for (int i = 0; i < n; ++i) {
-      const double qa = A[i], qb = B[i], va = A[n + i], vb = B[n + i], aa = A[2 * n + i], ab = B[2 * n + i];
+      const double qa = A[i], qb = B[i], va = A[n + i], vb = B[n + i], aa = acc(z, pa, i), ab = acc(z, pb, i);
       switch (tr_.scheme()) {
         case Scheme::Trapezoidal:  // ζ   (§O2.3 T)
           r[i] = qb - qa - h / 2 * (va + vb);
@@ -48,7 +68,7 @@ void CollocationFunctions::constraints(const double* z, double* g) {
           break;
         case Scheme::HermiteSimpson: {  // ι, σ   (§O2.3 HS)
           const double* C = z + tr_.offset(tr_.midpointOf(k));
-          const double qc = C[i], vc = C[n + i], ac = C[2 * n + i];
+          const double qc = C[i], vc = C[n + i], ac = acc(z, tr_.midpointOf(k), i);
           r[i] = qc - (qa + qb) / 2 - h / 8 * (va - vb);
           r[n + i] = vc - (va + vb) / 2 - h / 8 * (aa - ab);
           r[2 * n + i] = qb - qa - h / 6 * (va + 4 * vc + vb);
@@ -75,6 +95,99 @@ void CollocationFunctions::constraints(const double* z, double* g) {
 }
 
 void CollocationFunctions::jacobian(const double* z, double* values) {
+  const int n = tr_.dof();
+  const int dirs = 3 * n;
+  if (tr_.forward()) {
+    forwardJacobian(z, values);
+  } else {
+    idJacobian(z, values);
+  }
+  std::vector<double> r;
+  for (std::size_t f = 0; f < frames_.size(); ++f) {  // ∂r/∂q from Jets, rows × n   (§O2.9)
+    r.resize(static_cast<std::size_t>(tr_.frameRows()[f].rows));
+    frameResidual(robot_, frames_[f], z + tr_.offset(tr_.pointOfNode(tr_.frameRows()[f].node)), r.data(),
+                  values + tr_.frameValue(static_cast<int>(f)));
+  }
+  double* v = values + tr_.timeValue();
+  for (int vv : tr_.timedVias())
+    for (int phi = 0; phi < vv; ++phi) *v++ = 1.0;
+  if (tr_.hasTotalTimeRow())
+    for (int phi = 0; phi < tr_.numPhases(); ++phi) *v++ = 1.0;
+  (void)dirs;
+}
+
+// FD form (§O2.8): q̈-limit rows = ∂FD/∂(q, qd, tau); defect rows in the order of
+// Transcription::forwardDefectEntries: dense blocks (linear coefficient + c_p·∂FD_i/∂block_p),
+// then the sparse columns, then T_φ.
+void CollocationFunctions::forwardJacobian(const double* z, double* values) {
+  const int n = tr_.dof();
+  const int w = 3 * n;
+  forwardAccelerations(z, true);
+  const auto D = [&](int p, int i, int j) { return dacc_[static_cast<std::size_t>((p * n + i) * w + j)]; };
+  for (int p = 0; p < tr_.numPoints() && tr_.hasDynamicsRows(); ++p) {
+    double* v = values + tr_.dynamicsValue(p);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < w; ++j) *v++ = D(p, i, j);
+  }
+  for (int k = 0; k < tr_.numIntervals(); ++k) {
+    const int phi = tr_.phaseOfInterval(k);
+    const int Nphi = tr_.phaseIntervals(phi);
+    const bool f = tr_.phaseTimeFree(phi);
+    const double h = step(z, phi);
+    const int a = tr_.pointOfNode(k), b = tr_.pointOfNode(k + 1);
+    const double* A = z + tr_.offset(a);
+    const double* B = z + tr_.offset(b);
+    double* v = values + tr_.defectValue(k);
+    const auto put = [&](std::initializer_list<double> entries, double dT) {
+      for (double e : entries) *v++ = e;
+      if (f) *v++ = dT;
+    };
+    // block p of row i: c·∂FD_i/∂(q, qd, tau)_p, plus dq on q_p,i and dv on qd_p,i
+    const auto dense = [&](int p, int i, double c, double dq, double dv) {
+      for (int j = 0; j < w; ++j) *v++ = c * D(p, i, j) + (j == i ? dq : 0.0) + (j == n + i ? dv : 0.0);
+    };
+    const auto Aa = [&](int i) { return acc_[static_cast<std::size_t>(a * n + i)]; };
+    const auto Ab = [&](int i) { return acc_[static_cast<std::size_t>(b * n + i)]; };
+    switch (tr_.scheme()) {
+      case Scheme::Trapezoidal:
+        for (int i = 0; i < n; ++i) put({1, -1, -h / 2, -h / 2}, -(A[n + i] + B[n + i]) / (2 * Nphi));
+        for (int i = 0; i < n; ++i) {  // ζ^qd
+          dense(a, i, -h / 2, 0, -1), dense(b, i, -h / 2, 0, 1);
+          put({}, -(Aa(i) + Ab(i)) / (2 * Nphi));
+        }
+        break;
+      case Scheme::LinearAcceleration:
+        for (int i = 0; i < n; ++i) {  // λ^q
+          dense(a, i, -h * h / 3, -1, -h), dense(b, i, -h * h / 6, 1, 0);
+          put({}, -(A[n + i] + h * (2 * Aa(i) + Ab(i)) / 3) / Nphi);
+        }
+        for (int i = 0; i < n; ++i) {  // λ^qd
+          dense(a, i, -h / 2, 0, -1), dense(b, i, -h / 2, 0, 1);
+          put({}, -(Aa(i) + Ab(i)) / (2 * Nphi));
+        }
+        break;
+      case Scheme::HermiteSimpson: {
+        const int c = tr_.midpointOf(k);
+        const double* C = z + tr_.offset(c);
+        const auto Ac = [&](int i) { return acc_[static_cast<std::size_t>(c * n + i)]; };
+        for (int i = 0; i < n; ++i) put({1, -0.5, -0.5, -h / 8, h / 8}, -(A[n + i] - B[n + i]) / (8 * Nphi));
+        for (int i = 0; i < n; ++i) {  // ι^qd
+          dense(a, i, -h / 8, 0, -0.5), dense(b, i, h / 8, 0, -0.5);
+          put({1}, -(Aa(i) - Ab(i)) / (8 * Nphi));
+        }
+        for (int i = 0; i < n; ++i)
+          put({1, -1, -h / 6, -4 * h / 6, -h / 6}, -(A[n + i] + 4 * C[n + i] + B[n + i]) / (6 * Nphi));
+        for (int i = 0; i < n; ++i) {  // σ^qd
+          dense(a, i, -h / 6, 0, -1), dense(c, i, -4 * h / 6, 0, 0), dense(b, i, -h / 6, 0, 1);
+          put({}, -(Aa(i) + 4 * Ac(i) + Ab(i)) / (6 * Nphi));
+        }
+        break;
+      }
+    }
+  }
+}
+
+void CollocationFunctions::idJacobian(const double* z, double* values) {
   const int n = tr_.dof();
   const int dirs = 3 * n;
   for (int p = 0; p < tr_.numPoints(); ++p) {  // −∂ID/∂(q, qd, qdd), then +1 on tau_p,i   (§O2.9)
@@ -123,17 +236,6 @@ void CollocationFunctions::jacobian(const double* z, double* values) {
       }
     }
   }
-  std::vector<double> r;
-  for (std::size_t f = 0; f < frames_.size(); ++f) {  // ∂r/∂q from Jets, rows × n   (§O2.9)
-    r.resize(static_cast<std::size_t>(tr_.frameRows()[f].rows));
-    frameResidual(robot_, frames_[f], z + tr_.offset(tr_.pointOfNode(tr_.frameRows()[f].node)), r.data(),
-                  values + tr_.frameValue(static_cast<int>(f)));
-  }
-  double* v = values + tr_.timeValue();
-  for (int vv : tr_.timedVias())
-    for (int phi = 0; phi < vv; ++phi) *v++ = 1.0;
-  if (tr_.hasTotalTimeRow())
-    for (int phi = 0; phi < tr_.numPhases(); ++phi) *v++ = 1.0;
 }
 
 namespace {
@@ -212,10 +314,20 @@ void jerkGradient(Scheme scheme, const VecX& W, const double* a, const double* c
 
 }  // namespace
 
+MatX CollocationFunctions::accelerations(const double* z) {
+  const int n = tr_.dof();
+  if (tr_.forward()) forwardAccelerations(z, false);
+  MatX a(tr_.numPoints(), n);
+  for (int p = 0; p < tr_.numPoints(); ++p)
+    for (int i = 0; i < n; ++i) a(p, i) = acc(z, p, i);
+  return a;
+}
+
 ObjectiveTerms CollocationFunctions::objectiveTerms(const double* z) const {
   const int n = tr_.dof();
   const Scheme sc = tr_.scheme();
   const bool hs = sc == Scheme::HermiteSimpson;
+  const int to = tr_.tauOffset();
   ObjectiveTerms t;
   double T = 0;
   for (int phi = 0; phi < tr_.numPhases(); ++phi) T += z[phi];
@@ -227,7 +339,7 @@ ObjectiveTerms CollocationFunctions::objectiveTerms(const double* z) const {
     const double* a = z + tr_.offset(tr_.pointOfNode(k));
     const double* b = z + tr_.offset(tr_.pointOfNode(k + 1));
     const double* c = hs ? z + tr_.offset(tr_.midpointOf(k)) : a;
-    if (needE) E += h * quadratureOverH(sc, scales_.w_tau, a + 3 * n, c + 3 * n, b + 3 * n, n);
+    if (needE) E += h * quadratureOverH(sc, scales_.w_tau, a + to, c + to, b + to, n);
     if (needA) A += h * quadratureOverH(sc, scales_.w_acc, a + 2 * n, c + 2 * n, b + 2 * n, n);
     if (needJ) Jk += jerkTimesH(sc, scales_.w_jerk, a + 2 * n, c + 2 * n, b + 2 * n, n) / h;
   }
@@ -245,6 +357,7 @@ void CollocationFunctions::gradient(const double* z, double* grad) const {
   const int n = tr_.dof();
   const Scheme sc = tr_.scheme();
   const bool hs = sc == Scheme::HermiteSimpson;
+  const int to = tr_.tauOffset();
   std::fill(grad, grad + tr_.numVariables(), 0.0);
   for (int phi = 0; phi < tr_.numPhases(); ++phi) grad[phi] = weights_.time;
   const double cE = weights_.energy + weights_.reg_torque, cA = weights_.acceleration,
@@ -259,9 +372,9 @@ void CollocationFunctions::gradient(const double* z, double* grad) const {
     double* gc = hs ? grad + ic : dummy.data();
     // d/dT_φ of h·q = q/N_φ; of r/h = −r/(h T_φ)   (§O3.1)
     if (cE > 0) {
-      grad[phi] += cE * quadratureOverH(sc, scales_.w_tau, a + 3 * n, c + 3 * n, b + 3 * n, n) / Nphi;
-      quadratureGradient(sc, scales_.w_tau, a + 3 * n, c + 3 * n, b + 3 * n, n, cE * h, grad + ia + 3 * n,
-                         hs ? gc + 3 * n : gc, grad + ib + 3 * n);
+      grad[phi] += cE * quadratureOverH(sc, scales_.w_tau, a + to, c + to, b + to, n) / Nphi;
+      quadratureGradient(sc, scales_.w_tau, a + to, c + to, b + to, n, cE * h, grad + ia + to,
+                         hs ? gc + to : gc, grad + ib + to);
     }
     if (cA > 0) {
       grad[phi] += cA * quadratureOverH(sc, scales_.w_acc, a + 2 * n, c + 2 * n, b + 2 * n, n) / Nphi;

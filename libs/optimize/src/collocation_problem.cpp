@@ -109,6 +109,15 @@ std::vector<std::string> checkWellPosed(const CollocationProblem& p) {
   if (!(w.time + w.energy + w.jerk + w.acceleration > 0))
     fail("objective", "every objective weight is 0; expected at least one of time, energy, jerk, acceleration > 0");
   if (p.intervals < 2) fail("transcription.intervals", "expected at least 2 intervals");
+  if (p.form == DynamicsForm::Forward) {
+    // q̈ is not a variable there: terms and boundary values in q̈ would be nonlinear rows.
+    if (w.jerk + w.acceleration + w.reg_jerk > 0)
+      fail("transcription.dynamics", "the forward-dynamics form supports the time and energy objectives only (jerk, "
+                                     "acceleration and jerk regularisation need q̈ as variables); expected dynamics: inverse");
+    if (p.start.qdd || p.goal.qdd)
+      fail("transcription.dynamics", "boundary accelerations (start/goal qdd) need dynamics: inverse (q̈ is not a "
+                                     "variable of the forward-dynamics form); expected qdd: free");
+  }
   int given = 0, free_phases = 0;
   for (const Via& v : p.vias)
     if (v.intervals) given += *v.intervals; else ++free_phases;

@@ -11,11 +11,14 @@ namespace trajkit::optimize {
 
 namespace {
 
+// One pass set of f(x, y, u) seeded in the 3n directions (x, y, u): the inverse dynamics
+// (x, y, u) = (q, q̇, q̈) → τ, or with `forward` the forward dynamics (q, q̇, τ) → q̈.
 template <int K>
 struct JetPass {
   using J = JetN<K>;
   DynamicsWorkspaceT<J> ws;
   VecXT<J> q, qd, qdd, tau;
+  bool forward = false;
 
   void run(const Robot& robot, const DynamicsOptions& options, const double* q0, const double* qd0,
            const double* qdd0, double* tau_out, double* dtau) {
@@ -32,7 +35,8 @@ struct JetPass {
         J& x = var == 0 ? q[j] : var == 1 ? qd[j] : qdd[j];
         x.v[d - first] = 1.0;
       }
-      rnea(robot, q, qd, qdd, ws, tau, options);
+      if (forward) forwardDynamics(robot, q, qd, qdd, ws, tau, options);  // qdd holds τ here
+      else rnea(robot, q, qd, qdd, ws, tau, options);
       for (int i = 0; i < n; ++i) {
         for (int d = first; d < last; ++d) dtau[i * dirs + d] = tau[i].v[d - first];
         if (first == 0) tau_out[i] = tau[i].a;
@@ -51,7 +55,8 @@ struct InverseDynamicsJacobian::Impl {
   DynamicsWorkspace ws;
   VecX q, qd, qdd, tau;
 
-  Impl(const Robot& r, const DynamicsOptions& o, int s) : robot(r), options(o), size(s) {
+  bool forward = false;
+  Impl(const Robot& r, const DynamicsOptions& o, int s, bool fwd) : robot(r), options(o), size(s), forward(fwd) {
     switch (s) {
       case 6: pass.emplace<JetPass<6>>(); break;
       case 12: pass.emplace<JetPass<12>>(); break;
@@ -59,13 +64,15 @@ struct InverseDynamicsJacobian::Impl {
       case 21: pass.emplace<JetPass<21>>(); break;
       default: throwBadInput("InverseDynamicsJacobian: jet size must be 6, 12, 18 or 21");
     }
+    std::visit([&](auto& p) { p.forward = fwd; }, pass);
   }
 };
 
-InverseDynamicsJacobian::InverseDynamicsJacobian(const Robot& robot, const DynamicsOptions& options, int jet_size) {
+InverseDynamicsJacobian::InverseDynamicsJacobian(const Robot& robot, const DynamicsOptions& options, int jet_size,
+                                                 bool forward) {
   const int dirs = 3 * robot.dof();
   if (jet_size == 0) jet_size = dirs <= 6 ? 6 : dirs <= 12 ? 12 : dirs <= 18 ? 18 : 21;
-  impl_ = std::make_unique<Impl>(robot, options, jet_size);
+  impl_ = std::make_unique<Impl>(robot, options, jet_size, forward);
 }
 
 InverseDynamicsJacobian::~InverseDynamicsJacobian() = default;
@@ -81,7 +88,8 @@ void InverseDynamicsJacobian::value(const double* q, const double* qd, const dou
   m.q = Eigen::Map<const VecX>(q, n);
   m.qd = Eigen::Map<const VecX>(qd, n);
   m.qdd = Eigen::Map<const VecX>(qdd, n);
-  rnea(m.robot, m.q, m.qd, m.qdd, m.ws, m.tau, m.options);
+  if (m.forward) forwardDynamics(m.robot, m.q, m.qd, m.qdd, m.ws, m.tau, m.options);
+  else rnea(m.robot, m.q, m.qd, m.qdd, m.ws, m.tau, m.options);
   for (int i = 0; i < n; ++i) tau[i] = m.tau[i];
 }
 

@@ -119,7 +119,7 @@ class CollocationNlp final : public SparseNlp {
       for (int i = 0; i < n; ++i) {
         xl[tr_.qIndex(pt, i)] = l.q_min[i], xu[tr_.qIndex(pt, i)] = l.q_max[i];
         xl[tr_.qdIndex(pt, i)] = -l.qd_max[i], xu[tr_.qdIndex(pt, i)] = l.qd_max[i];
-        xl[tr_.qddIndex(pt, i)] = -l.qdd_max[i], xu[tr_.qddIndex(pt, i)] = l.qdd_max[i];
+        if (!tr_.forward()) xl[tr_.qddIndex(pt, i)] = -l.qdd_max[i], xu[tr_.qddIndex(pt, i)] = l.qdd_max[i];
         xl[tr_.tauIndex(pt, i)] = l.tau_min[i], xu[tr_.tauIndex(pt, i)] = l.tau_max[i];
       }
     // Boundary states and vias as fixed bounds (§O2.6): never as rows.
@@ -128,7 +128,7 @@ class CollocationNlp final : public SparseNlp {
       for (int i = 0; i < n; ++i) {
         if (!s.frame) xl[tr_.qIndex(pt, i)] = xu[tr_.qIndex(pt, i)] = s.q[i];  // a frame: rows, q free
         if (s.qd) xl[tr_.qdIndex(pt, i)] = xu[tr_.qdIndex(pt, i)] = (*s.qd)[i];
-        if (s.qdd) xl[tr_.qddIndex(pt, i)] = xu[tr_.qddIndex(pt, i)] = (*s.qdd)[i];
+        if (s.qdd && !tr_.forward()) xl[tr_.qddIndex(pt, i)] = xu[tr_.qddIndex(pt, i)] = (*s.qdd)[i];
       }
     };
     fix(0, p_.start);
@@ -140,6 +140,9 @@ class CollocationNlp final : public SparseNlp {
     }
     std::fill(gl, gl + tr_.timeRow(), 0.0);
     std::fill(gu, gu + tr_.timeRow(), 0.0);
+    for (int pt = 0; pt < tr_.numPoints() && tr_.forward() && tr_.hasDynamicsRows(); ++pt)
+      for (int i = 0; i < n; ++i)  // FD form: q̈min ≤ FD(q, qd, tau) ≤ q̈max as rows (§O2.5)
+        gl[tr_.dynamicsRow(pt) + i] = -l.qdd_max[i], gu[tr_.dynamicsRow(pt) + i] = l.qdd_max[i];
     for (std::size_t f = 0; f < targets_.size(); ++f)  // equalities, tolerance bands, safeguards (§O2.6)
       frameRowBounds(targets_[f], gl + tr_.frameRow(static_cast<int>(f)), gu + tr_.frameRow(static_cast<int>(f)));
     int row = tr_.timeRow();
@@ -177,9 +180,9 @@ class CollocationNlp final : public SparseNlp {
     const int n = tr_.dof();
     for (int phi = 0; phi < tr_.numPhases(); ++phi)
       if (tl_.free[static_cast<std::size_t>(phi)]) v.push_back(phi);
-    const bool tau = fn_.objectiveUsesTorque();
+    const bool tau = fn_.objectiveUsesTorque() || tr_.forward();  // FD(q, qd, tau) is nonlinear in tau
     for (int pt = 0; pt < tr_.numPoints(); ++pt)
-      for (int j = 0; j < (tau ? 4 : 3) * n; ++j) v.push_back(tr_.offset(pt) + j);
+      for (int j = 0; j < (tau ? tr_.blockWidth() : 3 * n); ++j) v.push_back(tr_.offset(pt) + j);
     return v;
   }
 
@@ -292,7 +295,8 @@ CollocationResult solveTrajectory(const CollocationProblem& p, const SolverOptio
       targets.push_back(*p.vias[v].frame),
           frameSets.push_back({static_cast<int>(node), frameRowCount(*p.vias[v].frame), static_cast<int>(v)});
   }
-  const Transcription tr(n, p.scheme, Nphi, tl.free, tl.timed_vias, tl.total_row, frameSets);
+  const bool qddRows = p.form == DynamicsForm::Forward && (p.limits.qdd_max.array().isFinite()).any();
+  const Transcription tr(n, p.scheme, Nphi, tl.free, tl.timed_vias, tl.total_row, frameSets, p.form, qddRows);
   const ObjectiveScales scales = objectiveScales(p, guess);
   CollocationFunctions fn(tr, *p.robot, p.dynamics, p.objective, scales);
   fn.setFrameTargets(targets);
@@ -320,7 +324,9 @@ CollocationResult solveTrajectory(const CollocationProblem& p, const SolverOptio
         qd *= c, qdd *= c * c;
         const VecX tau = rnea(*p.robot, q, qd, qdd, p.dynamics);
         double* b = z.data() + tr.offset(pt);
-        for (int i = 0; i < n; ++i) b[i] = q[i], b[n + i] = qd[i], b[2 * n + i] = qdd[i], b[3 * n + i] = tau[i];
+        for (int i = 0; i < n; ++i) b[i] = q[i], b[n + i] = qd[i], b[tr.tauOffset() + i] = tau[i];
+        if (!tr.forward())
+          for (int i = 0; i < n; ++i) b[2 * n + i] = qdd[i];
       }
     }
   }
@@ -359,9 +365,18 @@ CollocationResult solveTrajectory(const CollocationProblem& p, const SolverOptio
   r.q.resize(np, n), r.qd.resize(np, n), r.qdd.resize(np, n), r.tau.resize(np, n);
   for (int pt = 0; pt < np; ++pt) {
     const double* b = x.data() + tr.offset(pt);
-    for (int i = 0; i < n; ++i) r.q(pt, i) = b[i], r.qd(pt, i) = b[n + i], r.qdd(pt, i) = b[2 * n + i], r.tau(pt, i) = b[3 * n + i];
+    for (int i = 0; i < n; ++i) r.q(pt, i) = b[i], r.qd(pt, i) = b[n + i], r.tau(pt, i) = b[tr.tauOffset() + i];
     r.point_is_midpoint.push_back(tr.isMidpoint(pt));
   }
+  r.qdd = fn.accelerations(x.data());  // the variables, or FD(q, qd, tau) in the FD form
+  // Point blocks [q | qd | qdd | tau] in either form, for the interpolant below.
+  std::vector<double> blocks(static_cast<std::size_t>(np * 4 * n));
+  for (int pt = 0; pt < np; ++pt)
+    for (int i = 0; i < n; ++i) {
+      double* b = blocks.data() + pt * 4 * n;
+      b[i] = r.q(pt, i), b[n + i] = r.qd(pt, i), b[2 * n + i] = r.qdd(pt, i), b[3 * n + i] = r.tau(pt, i);
+    }
+  const auto block = [&](int pt) { return blocks.data() + pt * 4 * n; };
   for (int k = 0; k < tr.numIntervals(); ++k) {
     if (k == 0) r.point_phase.assign(static_cast<std::size_t>(np), 0);
     const int phi = tr.phaseOfInterval(k);
@@ -388,11 +403,12 @@ CollocationResult solveTrajectory(const CollocationProblem& p, const SolverOptio
     const auto u = static_cast<std::size_t>(row);
     const double v = std::max(gl[u] - g[u], g[u] - gu[u]);
     const RowInfo info = tr.rowInfo(row);
-    if (info.kind == RowKind::Dynamics) L.max_dynamics_residual = std::max(L.max_dynamics_residual, std::abs(g[u]));
-    else if (info.kind != RowKind::ViaTime && info.kind != RowKind::TotalTime && info.kind != RowKind::Frame) L.max_defect = std::max(L.max_defect, std::abs(g[u]));
+    if (info.kind == RowKind::Dynamics) {  // FD form: q̈-limit rows, no residual
+      if (!tr.forward()) L.max_dynamics_residual = std::max(L.max_dynamics_residual, std::abs(g[u]));
+    } else if (info.kind != RowKind::ViaTime && info.kind != RowKind::TotalTime && info.kind != RowKind::Frame) L.max_defect = std::max(L.max_defect, std::abs(g[u]));
     if (v <= 0) continue;
     Violation w;
-    w.kind = info.kind == RowKind::Dynamics ? "dynamics" : info.kind == RowKind::ViaTime ? "via time"
+    w.kind = info.kind == RowKind::Dynamics ? (tr.forward() ? "acceleration limit" : "dynamics") : info.kind == RowKind::ViaTime ? "via time"
              : info.kind == RowKind::TotalTime ? "duration"
              : info.kind == RowKind::Frame ? (info.via < 0 ? "goal frame" : "via frame") : "defect";
     w.joint = info.joint;
@@ -401,12 +417,14 @@ CollocationResult solveTrajectory(const CollocationProblem& p, const SolverOptio
     w.amount = v;
     all.push_back(w);
   }
-  static const char* kinds[4] = {"position bound", "velocity bound", "acceleration bound", "torque bound"};
+  static const char* kindsID[4] = {"position bound", "velocity bound", "acceleration bound", "torque bound"};
+  static const char* kindsFD[3] = {"position bound", "velocity bound", "torque bound"};
   for (int pt = 0; pt < np; ++pt)
-    for (int j = 0; j < 4 * n; ++j) {
+    for (int j = 0; j < tr.blockWidth(); ++j) {
       const auto u = static_cast<std::size_t>(tr.offset(pt) + j);
       const double v = std::max(xl[u] - x[u], x[u] - xu[u]);
-      if (v > 0) all.push_back({kinds[j / n], j % n, pt, r.point_times[static_cast<std::size_t>(pt)], v});
+      if (v > 0)
+        all.push_back({tr.forward() ? kindsFD[j / n] : kindsID[j / n], j % n, pt, r.point_times[static_cast<std::size_t>(pt)], v});
     }
   std::sort(all.begin(), all.end(), [](const Violation& a, const Violation& b) { return a.amount > b.amount; });
   if (all.size() > 5) all.resize(5);
@@ -439,9 +457,9 @@ CollocationResult solveTrajectory(const CollocationProblem& p, const SolverOptio
     VecX tau(n);
     for (int k = 0; k < tr.numIntervals(); ++k) {
       const double h = fn.step(x.data(), tr.phaseOfInterval(k));
-      const double* A = x.data() + tr.offset(tr.pointOfNode(k));
-      const double* B = x.data() + tr.offset(tr.pointOfNode(k + 1));
-      const double* C = p.scheme == Scheme::HermiteSimpson ? x.data() + tr.offset(tr.midpointOf(k)) : A;
+      const double* A = block(tr.pointOfNode(k));
+      const double* B = block(tr.pointOfNode(k + 1));
+      const double* C = p.scheme == Scheme::HermiteSimpson ? block(tr.midpointOf(k)) : A;
       for (int s = 1; s <= 10; ++s) {
         interpolate(p.scheme, n, h, A, C, B, h * s / 10.0, q, qd, qdd);
         if (s == 10)

@@ -9,9 +9,10 @@ namespace trajkit::optimize {
 
 Transcription::Transcription(int dof, Scheme scheme, std::vector<int> phase_intervals,
                              std::vector<bool> free_time, std::vector<int> timed_vias, bool total_time_row,
-                             std::vector<FrameRowSet> frame_rows)
+                             std::vector<FrameRowSet> frame_rows, DynamicsForm form, bool qdd_rows)
     : n_(dof), scheme_(scheme), phase_N_(std::move(phase_intervals)), free_(std::move(free_time)),
-      timed_vias_(std::move(timed_vias)), total_row_(total_time_row), frame_sets_(std::move(frame_rows)) {
+      timed_vias_(std::move(timed_vias)), total_row_(total_time_row), frame_sets_(std::move(frame_rows)),
+      form_(form), qdd_rows_(qdd_rows) {
   if (n_ < 1 || phase_N_.empty() || free_.size() != phase_N_.size())
     throwBadInput("transcription: needs n >= 1 and one interval count and time flag per phase");
   for (int N : phase_N_)
@@ -39,6 +40,13 @@ void Transcription::build() {
   const auto dynamics = [&](int p) {  // e_p,i: (q, qd, qdd) of p dense, then tau_p,i   (§O2.8)
     dyn_row_[static_cast<std::size_t>(p)] = m_;
     dyn_val_[static_cast<std::size_t>(p)] = jacobianNonzeros();
+    if (forward()) {  // q̈-limit rows FD_i(q_p, qd_p, tau_p): the 3n block dense
+      if (!qdd_rows_) return;
+      for (int i = 0; i < n_; ++i)
+        for (int j = 0; j < 3 * n_; ++j) rows_.push_back(m_ + i), cols_.push_back(offset(p) + j);
+      m_ += n_;
+      return;
+    }
     for (int i = 0; i < n_; ++i) {
       for (int j = 0; j < 3 * n_; ++j) rows_.push_back(m_ + i), cols_.push_back(offset(p) + j);
       rows_.push_back(m_ + i), cols_.push_back(tauIndex(p, i));
@@ -48,7 +56,8 @@ void Transcription::build() {
   for (int k = 0; k < N_; ++k) {
     dynamics(pointOfNode(k));
     if (scheme_ == Scheme::HermiteSimpson) dynamics(midpointOf(k));
-    defectEntries(k);
+    if (forward()) forwardDefectEntries(k);
+    else defectEntries(k);
   }
   dynamics(pointOfNode(N_));
   frame_row_.clear(), frame_val_.clear();
@@ -107,6 +116,42 @@ void Transcription::defectEntries(int k) {
   }
 }
 
+// FD form (§O2.8): the rows without q̈ (ζ^q, ι^q, σ^q) as in the ID form; a row with q̈ is
+// dense in the 3n blocks of the points whose q̈ = FD(·) it contains, in point order a, [c,] b
+// (the ±1 and ±h entries on q and qd of those points fall inside), plus qd_c,i for ι^qd.
+void Transcription::forwardDefectEntries(int k) {
+  def_row_[static_cast<std::size_t>(k)] = m_;
+  def_val_[static_cast<std::size_t>(k)] = jacobianNonzeros();
+  const int phi = phaseOfInterval(k);
+  const bool f = phaseTimeFree(phi);
+  const int a = pointOfNode(k), b = pointOfNode(k + 1);
+  const auto row = [&](std::initializer_list<int> columns, std::initializer_list<int> dense) {
+    for (int p : dense)
+      for (int j = 0; j < 3 * n_; ++j) rows_.push_back(m_), cols_.push_back(offset(p) + j);
+    for (int c : columns) rows_.push_back(m_), cols_.push_back(c);
+    if (f) rows_.push_back(m_), cols_.push_back(phi);
+    ++m_;
+  };
+  switch (scheme_) {
+    case Scheme::Trapezoidal:
+      for (int i = 0; i < n_; ++i) row({qIndex(b, i), qIndex(a, i), qdIndex(a, i), qdIndex(b, i)}, {});
+      for (int i = 0; i < n_; ++i) row({}, {a, b});
+      break;
+    case Scheme::LinearAcceleration:
+      for (int i = 0; i < n_; ++i) row({}, {a, b});
+      for (int i = 0; i < n_; ++i) row({}, {a, b});
+      break;
+    case Scheme::HermiteSimpson: {
+      const int c = midpointOf(k);
+      for (int i = 0; i < n_; ++i) row({qIndex(c, i), qIndex(a, i), qIndex(b, i), qdIndex(a, i), qdIndex(b, i)}, {});
+      for (int i = 0; i < n_; ++i) row({qdIndex(c, i)}, {a, b});
+      for (int i = 0; i < n_; ++i) row({qIndex(b, i), qIndex(a, i), qdIndex(a, i), qdIndex(c, i), qdIndex(b, i)}, {});
+      for (int i = 0; i < n_; ++i) row({}, {a, c, b});
+      break;
+    }
+  }
+}
+
 RowInfo Transcription::rowInfo(int row) const {
   RowInfo info;
   for (std::size_t f = 0; f < frame_sets_.size(); ++f)
@@ -128,7 +173,7 @@ RowInfo Transcription::rowInfo(int row) const {
     return info;
   }
   // Dynamics rows of every point, then defect rows: find by scanning the interval blocks.
-  for (int p = 0; p < numPoints(); ++p)
+  for (int p = 0; p < numPoints() && hasDynamicsRows(); ++p)
     if (row >= dynamicsRow(p) && row < dynamicsRow(p) + n_) {
       info.kind = RowKind::Dynamics;
       info.point = p;
@@ -169,6 +214,7 @@ std::uint64_t Transcription::structureHash() const {
   mix(static_cast<std::int64_t>(timed_vias_.size()));
   for (int v : timed_vias_) mix(v);
   mix(total_row_ ? 1 : 0);
+  if (forward()) mix(static_cast<int>(form_)), mix(qdd_rows_ ? 1 : 0);  // ID hashes unchanged
   for (const FrameRowSet& f : frame_sets_) mix(f.node), mix(f.rows), mix(f.via);
   mix(m_);
   mix(jacobianNonzeros());

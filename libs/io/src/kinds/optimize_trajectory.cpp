@@ -266,7 +266,10 @@ Setup parse(const Value& root, const ProblemContext& context) {
       p.scheme = sc == "hermite_simpson" ? Scheme::HermiteSimpson
                  : sc == "linear_acceleration" ? Scheme::LinearAcceleration : Scheme::Trapezoidal;
     }
-    if (auto x = tr->find("dynamics")) x->choice({"inverse"});
+    if (auto x = tr->find("dynamics")) {
+      p.form = x->choice({"inverse", "forward"}) == "forward" ? DynamicsForm::Forward : DynamicsForm::Inverse;
+      keys.add("transcription.dynamics", *x);
+    }
     if (auto x = tr->find("torque_variables"); x && !x->boolean()) x->fail("only torque_variables: true is implemented");
     if (auto x = tr->find("intervals")) {
       p.intervals = x->integer();
@@ -275,6 +278,7 @@ Setup parse(const Value& root, const ProblemContext& context) {
     }
   }
   keys.add("transcription.intervals", root);
+  keys.add("transcription.dynamics", root);
 
   if (auto g = root.find("initial_guess")) {
     g->allowKeys({"from", "blend", "file", "time_scaling"});
@@ -413,7 +417,7 @@ void writeResult(const Setup& s, const CollocationProblem& p, const CollocationR
   const TranscriptionInfo& t = r.transcription;
   std::ostringstream hash;
   hash << std::hex << t.structure_hash;
-  j["transcription"] = {{"scheme", schemeName(p.scheme)}, {"dynamics", "inverse"}, {"torque_variables", true},
+  j["transcription"] = {{"scheme", schemeName(p.scheme)}, {"dynamics", p.form == DynamicsForm::Forward ? "forward" : "inverse"}, {"torque_variables", true},
                         {"intervals", t.intervals}, {"points", t.points}, {"variables", t.variables},
                         {"constraints", t.constraints}, {"jacobian_nonzeros", t.jacobian_nonzeros},
                         {"hessian_nonzeros", t.hessian_nonzeros}, {"structure_hash", hash.str()}};

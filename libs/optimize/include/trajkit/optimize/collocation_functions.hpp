@@ -34,6 +34,9 @@ class CollocationFunctions {
 
   /// Phase step h_φ = T_φ / N_φ at z.
   double step(const double* z, int phase) const { return z[phase] / tr_.phaseIntervals(phase); }
+  /// q̈ at every point (rows = points) for the FD form: FD(q_p, qd_p, tau_p); the ID form's
+  /// qdd variables otherwise.
+  MatX accelerations(const double* z);
   /// The objective is nonlinear in tau (energy or torque regularisation present).
   bool objectiveUsesTorque() const { return weights_.energy + weights_.reg_torque > 0; }
 
@@ -43,7 +46,16 @@ class CollocationFunctions {
   ObjectiveWeights weights_;
   ObjectiveScales scales_;
   InverseDynamicsJacobian id_;
-  std::vector<double> tau_, dtau_;
+  /// q̈_i of point p: the variable (ID form) or FD(q_p, qd_p, tau_p) from the last
+  /// forwardAccelerations (FD form).
+  double acc(const double* z, int p, int i) const {
+    return tr_.forward() ? acc_[static_cast<std::size_t>(p * tr_.dof() + i)] : z[tr_.qddIndex(p, i)];
+  }
+  void forwardAccelerations(const double* z, bool derivatives);
+  void idJacobian(const double* z, double* values);
+  void forwardJacobian(const double* z, double* values);
+
+  std::vector<double> tau_, dtau_, acc_, dacc_;
   std::vector<FrameTarget> frames_;
 };
 

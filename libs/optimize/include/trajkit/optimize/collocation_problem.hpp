@@ -22,6 +22,7 @@ enum class Scheme {
 
 enum class DynamicsForm {
   Inverse,  ///< tau_p − ID(q_p, qd_p, qdd_p) = 0 at every point; block [q|qd|qdd|tau] (default)
+  Forward,  ///< block [q|qd|tau]; q̈_p = FD(q_p, qd_p, tau_p) = H⁻¹(τ − h) inside the defects (§O2.4)
 };
 
 enum class Normalise {

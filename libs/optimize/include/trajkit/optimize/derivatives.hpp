@@ -16,8 +16,9 @@ namespace trajkit::optimize {
 class InverseDynamicsJacobian {
  public:
   /// `jet_size` 0 chooses automatically; 6, 12, 18 or 21 forces that size (chunked passes),
-  /// for tests (T-O4: any chunking gives the same Jacobian).
-  InverseDynamicsJacobian(const Robot& robot, const DynamicsOptions& options, int jet_size = 0);
+  /// for tests (T-O4: any chunking gives the same Jacobian). `forward`: the same for the
+  /// forward dynamics q̈ = FD(q, q̇, τ) (§O2.4 FD form): the third argument is τ, the output q̈.
+  InverseDynamicsJacobian(const Robot& robot, const DynamicsOptions& options, int jet_size = 0, bool forward = false);
   ~InverseDynamicsJacobian();
   InverseDynamicsJacobian(const InverseDynamicsJacobian&) = delete;
   InverseDynamicsJacobian& operator=(const InverseDynamicsJacobian&) = delete;

@@ -42,8 +42,12 @@ class Transcription {
   /// `timed_vias`: indices v (1-based phase boundaries) with a given passage time Σ_{φ<v} T_φ = t_v.
   /// `total_time_row`: add the row Σ_φ T_φ (bounds set by the caller).
   /// `frame_rows`: the tool-frame row blocks, in order (goal first, then vias).
+  /// `form` Forward (§O2.4 FD form): blocks [q | qd | tau] (w = 3n), q̈ = FD(q, qd, tau) inside the
+  /// defects; `qdd_rows` adds the n rows q̈min ≤ FD(q_p, qd_p, tau_p) ≤ q̈max per point in place of
+  /// the ID rows (dense in the point's 3n block).
   Transcription(int dof, Scheme scheme, std::vector<int> phase_intervals, std::vector<bool> free_time,
-                std::vector<int> timed_vias, bool total_time_row, std::vector<FrameRowSet> frame_rows = {});
+                std::vector<int> timed_vias, bool total_time_row, std::vector<FrameRowSet> frame_rows = {},
+                DynamicsForm form = DynamicsForm::Inverse, bool qdd_rows = false);
 
   int dof() const { return n_; }
   Scheme scheme() const { return scheme_; }
@@ -51,7 +55,11 @@ class Transcription {
   int numIntervals() const { return N_; }
   int numNodes() const { return N_ + 1; }
   int numPoints() const { return scheme_ == Scheme::HermiteSimpson ? 2 * N_ + 1 : N_ + 1; }
-  int blockWidth() const { return 4 * n_; }
+  DynamicsForm form() const { return form_; }
+  bool forward() const { return form_ == DynamicsForm::Forward; }
+  /// FD form: the point has n q̈-limit rows (at dynamicsRow(p)); ID form: always (the ID rows).
+  bool hasDynamicsRows() const { return !forward() || qdd_rows_; }
+  int blockWidth() const { return (forward() ? 3 : 4) * n_; }
   int phaseIntervals(int phase) const { return phase_N_[static_cast<std::size_t>(phase)]; }
   bool phaseTimeFree(int phase) const { return free_[static_cast<std::size_t>(phase)]; }
   /// First global node of a phase (K_φ); node K_φ + N_φ is the next phase's first node.
@@ -64,13 +72,14 @@ class Transcription {
   bool hasTotalTimeRow() const { return total_row_; }
 
   // variable offsets
-  int offset(int point) const { return P_ + 4 * n_ * point; }
+  int offset(int point) const { return P_ + blockWidth() * point; }
   int qIndex(int point, int j) const { return offset(point) + j; }
   int qdIndex(int point, int j) const { return offset(point) + n_ + j; }
-  int qddIndex(int point, int j) const { return offset(point) + 2 * n_ + j; }
-  int tauIndex(int point, int j) const { return offset(point) + 3 * n_ + j; }
+  int qddIndex(int point, int j) const { return offset(point) + 2 * n_ + j; }  ///< ID form only
+  int tauOffset() const { return (forward() ? 2 : 3) * n_; }  ///< of tau inside a block
+  int tauIndex(int point, int j) const { return offset(point) + tauOffset() + j; }
 
-  int numVariables() const { return P_ + 4 * n_ * numPoints(); }
+  int numVariables() const { return P_ + blockWidth() * numPoints(); }
   int numConstraints() const { return m_; }
   int jacobianNonzeros() const { return static_cast<int>(rows_.size()); }
   /// Rows and columns of the structural entries, in the order the values are filled.
@@ -99,6 +108,7 @@ class Transcription {
  private:
   void build();
   void defectEntries(int interval);
+  void forwardDefectEntries(int interval);
 
   int n_;
   Scheme scheme_;
@@ -107,6 +117,8 @@ class Transcription {
   std::vector<int> timed_vias_;
   bool total_row_;
   std::vector<FrameRowSet> frame_sets_;
+  DynamicsForm form_;
+  bool qdd_rows_;
   std::vector<int> frame_row_, frame_val_;
   int P_ = 0, N_ = 0, m_ = 0;
   std::vector<int> first_node_, interval_phase_;

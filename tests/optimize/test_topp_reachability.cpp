@@ -229,3 +229,32 @@ TEST(ToppReachability, InfeasibleProblems) {
   v.problem.limits.qd_max = vec({1, -1});
   EXPECT_THROW(solveToppReachability(v.with(10, ToppScheme::Midpoint)), Error);
 }
+
+namespace {
+
+// The midpoint scheme bounds q̈ at the interval's midpoint and at both of its gridpoints
+// (spec/70 §O4.4, trajkit's addition): with the midpoint rows alone the first and last
+// intervals of a rest-to-rest clamped spline exceeded q̈max by 1.94–1.99× (q′(0) = 0 there, so
+// q̈ = q′a + q″b at s_1 is twice its midpoint value). Sampled at 10 points per interval, every
+// limit now holds within 0.2 % (the issue's target), and exactly at the gridpoints.
+TEST(ToppReachability, MidpointHoldsAccelerationLimitsEverywhereOnARestToRestSpline) {
+  const Case c = issueSpline();
+  for (int K : {100, 200, 500}) {
+    const ToppProblem p = c.with(K - 1, ToppScheme::Midpoint);
+    const ToppResult r = solveToppReachability(p);
+    ASSERT_EQ(r.status, Status::Optimal) << r.message;
+    const ToppLimitRatios lr = toppLimitRatios(p, r);
+    for (int i = 0; i < 6; ++i) {
+      EXPECT_LE(lr.qdd_points[i], 1 + 1e-9) << "K " << K << " joint " << i + 1;
+      EXPECT_LE(lr.qdd_between[i], 1.002) << "K " << K << " joint " << i + 1;
+      EXPECT_LE(lr.qd_between[i], 1.002) << "K " << K << " joint " << i + 1;
+    }
+    // The gridpoint rows bind on this velocity/acceleration case: the durations are TOPP-RA's
+    // (2.929308, 2.865729, 2.824742; interpolation scheme) to 2e-5, above the fine-grid 2.797434.
+    const double toppra = K == 100 ? 2.929308 : K == 200 ? 2.865729 : 2.824742;
+    EXPECT_NEAR(r.duration, toppra, 2e-5 * toppra) << K;
+    EXPECT_GT(r.duration, 2.797434) << K;
+  }
+}
+
+}  // namespace

@@ -213,6 +213,17 @@ StageRows buildStageRows(const PathCoefficients& pc, const ToppProblem& p) {
     const double d = p.grid[k + 1] - p.grid[k];
     if (p.scheme == ToppScheme::Midpoint) {
       point(pc.mid, k, d, 0);
+      // q̈ also at both gridpoints, with the interval's (a_k, b_k) and (a_k, b_{k+1}) as the time
+      // law has them: the midpoint row bounds only the mean q̈ of the interval, and on a
+      // rest-to-rest spline q̈ = q′a + q″b at the ends of the first and last intervals
+      // exceeded q̈max by up to 1.99× [measured on the clamped spline, K = 100…1000].
+      // Torque rows stay at the midpoint only (the §O7 midpoint tables).
+      if (acc.lo.size()) {
+        family(acc, RowKind::Acceleration, pc.grid, k, d, 1);
+        const auto c = std::find(pc.corner_k.begin(), pc.corner_k.end(), k + 1);
+        if (c != pc.corner_k.end()) family(acc, RowKind::Acceleration, pc.before_corner, static_cast<int>(c - pc.corner_k.begin()), d, 2);
+        else family(acc, RowKind::Acceleration, pc.grid, k + 1, d, 2);
+      }
       continue;
     }
     point(pc.grid, k, d, 1);

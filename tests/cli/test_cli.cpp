@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "run_command.hpp"
@@ -177,6 +179,26 @@ TEST(Cli, OptimizeKeepsStdoutAndCapturedStderrClean) {  // spec/70 T-I8: no Ipop
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out.find("Ipopt"), std::string::npos) << r.out;
   EXPECT_EQ(r.err.find("ipopt iter"), std::string::npos) << r.err;  // progress only on a terminal
+}
+
+TEST(Cli, OptimizeIpoptLogGoesToTheOutputDirectoryOnly) {  // §O9.1 output.files: [ipopt_log]
+  const std::string out = freshDirectory("optimize-ipopt-log");
+  const std::string problem = out + "/di.yaml";
+  {
+    std::ifstream in("problems/optimize/di_min_time.yaml");
+    std::ostringstream text;
+    text << in.rdbuf() << "output: {files: [ipopt_log]}\n";
+    std::ofstream(problem) << text.str();
+  }
+  const CommandResult r = runTrajkit("solve '" + problem + "' --no-plots --out '" + out + "/result'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.find("Ipopt"), std::string::npos) << r.out;  // stdout stays clean
+  std::ifstream log(out + "/result/ipopt.log");
+  std::ostringstream text;
+  text << log.rdbuf();
+  EXPECT_NE(text.str().find("This is Ipopt version 3.11.9"), std::string::npos);
+  EXPECT_NE(text.str().find("EXIT: Optimal Solution Found."), std::string::npos);
+  EXPECT_FALSE(std::ifstream(out + "/result/trajectory.csv").good());  // only the files asked for
 }
 
 }  // namespace

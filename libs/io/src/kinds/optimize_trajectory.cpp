@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <sstream>
 
@@ -103,7 +105,7 @@ struct Setup {
   bool time_scaling = true;
   std::optional<JointSamples> guess_samples;
   double sample_dt = 0.001;
-  bool write_trajectory = true, write_nodes = true, write_plot = true;
+  bool write_trajectory = true, write_nodes = true, write_plot = true, write_ipopt_log = false;
   std::string reg_torque = "auto";
   std::vector<std::string> warnings;
 };
@@ -361,7 +363,8 @@ Setup parse(const Value& root, const ProblemContext& context) {
     if (auto f = out->find("files")) {
       s.write_trajectory = s.write_nodes = s.write_plot = false;
       for (const Value& item : f->list()) {
-        const std::string w = item.choice({"trajectory", "nodes", "plot"});
+        const std::string w = item.choice({"trajectory", "nodes", "plot", "ipopt_log"});
+        if (w == "ipopt_log") s.write_ipopt_log = true;
         if (w == "trajectory") s.write_trajectory = true;
         if (w == "nodes") s.write_nodes = true;
         if (w == "plot") s.write_plot = true;
@@ -378,6 +381,33 @@ Setup parse(const Value& root, const ProblemContext& context) {
   }
   return s;
 }
+
+/// A temporary file for Ipopt's `output_file`, removed when it goes out of scope.
+class IpoptLogFile {
+ public:
+  explicit IpoptLogFile(bool enabled) {
+    if (!enabled) return;
+    static int counter = 0;
+    path_ = (std::filesystem::temp_directory_path() /
+             ("trajkit-ipopt-" + std::to_string(getpid()) + "-" + std::to_string(++counter) + ".log"))
+                .string();
+  }
+  ~IpoptLogFile() {
+    if (!path_.empty()) std::filesystem::remove(path_);
+  }
+  IpoptLogFile(const IpoptLogFile&) = delete;
+  IpoptLogFile& operator=(const IpoptLogFile&) = delete;
+  const std::string& path() const { return path_; }
+  std::string read() const {
+    std::ifstream in(path_);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+
+ private:
+  std::string path_;
+};
 
 InitialGuess makeGuess(const Setup& s, const CollocationProblem& p) {
   InitialGuess g;
@@ -549,7 +579,13 @@ ProblemKind optimizeTrajectoryKind() {
       for (const std::string& w : s.warnings)
         if (!quiet) std::fprintf(stderr, "trajkit: warning: %s\n", w.c_str());
       StderrProgress progress(10);
-      const CollocationResult r = solveTrajectory(p, s.solver, guess, quiet ? nullptr : &progress);
+      // ipopt_log: Ipopt prints (file_print_level 5) into a private temporary file, which becomes
+      // `ipopt.log` of the output, written atomically with everything else (or not at all).
+      SolverOptions solver = s.solver;
+      const IpoptLogFile log(s.write_ipopt_log);
+      solver.log_file = log.path();
+      const CollocationResult r = solveTrajectory(p, solver, guess, quiet ? nullptr : &progress);
+      if (s.write_ipopt_log) out.addText("ipopt.log", log.read());
       if (!succeeded(r.summary.status))
         throwNumerical(std::string(name(r.summary.status)) + ": " + r.summary.message);
       if (r.summary.status == Status::Acceptable && !quiet)

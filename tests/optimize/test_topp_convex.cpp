@@ -6,6 +6,7 @@
 
 #include "topp_cases.hpp"
 #include "trajkit/core/error.hpp"
+#include "trajkit/optimize/topp_trajectory.hpp"
 
 using namespace topp_cases;
 
@@ -92,3 +93,42 @@ TEST(ToppConvex, InfeasibleEndSpeed) {
   EXPECT_EQ(exitCode(r.status), 1) << name(r.status);
   EXPECT_FALSE(r.message.empty());
 }
+
+namespace {
+
+// §O4.3 energy-weighted TOPP, J = T + w_E ∫‖τ‖²_W dt (W = 1/τmax²): the trade-off is monotone
+// (more weight: slower and less effort), w_E → 0 recovers the time optimum, and the discrete
+// energy (midpoint torques) agrees with the quadrature of the sampled trajectory's torques.
+TEST(ToppConvex, EnergyWeightedTradeOff) {
+  const Case c = pumaLine();
+  ToppProblem p = c.with(100, ToppScheme::Midpoint);
+  const ToppResult t0 = solveToppConvex(p, toppSolverOptions());
+  ASSERT_TRUE(t0.ok()) << t0.message;
+  EXPECT_EQ(t0.energy, 0.0);
+  std::vector<ToppResult> r;
+  for (double w : {1e-4, 0.1, 1.0}) {
+    p.w_energy = w;
+    r.push_back(solveToppConvex(p, toppSolverOptions()));
+    ASSERT_TRUE(r.back().ok()) << w << ": " << r.back().message;
+  }
+  EXPECT_NEAR(r[0].duration, t0.duration, 1e-6 * t0.duration);
+  EXPECT_GT(r[1].duration, t0.duration * (1 + 1e-5));
+  EXPECT_GT(r[2].duration, r[1].duration * (1 + 1e-3));
+  EXPECT_LT(r[2].energy, r[1].energy);
+  EXPECT_LT(r[1].energy, r[0].energy);
+  const ToppTrajectory tr = sampleToppTrajectory(p, r[2], 1e-4);
+  double E = 0;
+  for (Eigen::Index k = 0; k + 1 < tr.size(); ++k) {
+    double q0 = 0, q1 = 0;
+    for (int i = 0; i < 6; ++i) {
+      const double w = 1 / (p.limits.tau_max[i] * p.limits.tau_max[i]);
+      q0 += w * tr.tau(k, i) * tr.tau(k, i), q1 += w * tr.tau(k + 1, i) * tr.tau(k + 1, i);
+    }
+    E += (tr.t[k + 1] - tr.t[k]) * (q0 + q1) / 2;
+  }
+  EXPECT_NEAR(r[2].energy, E, 5e-3 * E);
+  p.w_energy = 0.1;
+  EXPECT_THROW(solveToppReachability(p), Error);  // time-optimal only
+}
+
+}  // namespace

@@ -26,6 +26,45 @@ class ToppNlp final : public SparseNlp {
     value_[N_] = p.sd_end * p.sd_end;
     for (int k : pc.corner_k) fixed_[k] = true;  // b = 0 at corners (value_ is 0)
     r_.resize(N_ + 1);
+    if (p.w_energy > 0) energyTerms();
+  }
+
+  /// J = w_T Σ φ_k + w_E Σ Q_k φ_k, φ_k = 2Δ_k/S_k, Q_k = ‖A_k b_k + B_k b_{k+1} + g_k‖²_W: the
+  /// scheme's torque of interval k as a function of (b_k, b_{k+1}) (§O4.3, §O4.5).
+  double intervalCost(int k, double* dk, double* dk1) const {
+    const double S = r_[k] + r_[k + 1], d = delta(k), phi = 2 * d / S;
+    // ∂φ_k/∂b_k = −Δ_k/(S_k² r_k); 0 for a fixed b = 0 (never 1/√0, item 1)
+    const double pk = r_[k] > 0 && !fixed_[k] ? -d / (S * S * r_[k]) : 0.0;
+    const double pk1 = r_[k + 1] > 0 && !fixed_[k + 1] ? -d / (S * S * r_[k + 1]) : 0.0;
+    double Q = 0, qk = 0, qk1 = 0;
+    if (p_.w_energy > 0) {
+      const int n = static_cast<int>(W_.size());
+      for (int i = 0; i < n; ++i) {
+        const double u = A_(i, k) * b_[k] + B_(i, k) * b_[k + 1] + G_(i, k);
+        Q += W_[i] * u * u;
+        qk += 2 * W_[i] * u * A_(i, k);
+        qk1 += 2 * W_[i] * u * B_(i, k);
+      }
+    }
+    const double wt = p_.w_time, we = p_.w_energy;
+    if (dk) *dk = wt * pk + we * (qk * phi + Q * pk);
+    if (dk1) *dk1 = wt * pk1 + we * (qk1 * phi + Q * pk1);
+    return wt * phi + we * Q * phi;
+  }
+
+  /// ∫‖τ‖²_W dt at x (for the report).
+  double energy(const double* x) {
+    if (p_.w_energy == 0 || !roots(x)) return 0;
+    double E = 0;
+    for (int k = 0; k < N_; ++k) {
+      double Q = 0;
+      for (int i = 0; i < static_cast<int>(W_.size()); ++i) {
+        const double u = A_(i, k) * b_[k] + B_(i, k) * b_[k + 1] + G_(i, k);
+        Q += W_[i] * u * u;
+      }
+      E += Q * 2 * delta(k) / (r_[k] + r_[k + 1]);
+    }
+    return E;
   }
 
   int numVariables() const override { return N_ + 1; }
@@ -55,6 +94,7 @@ class ToppNlp final : public SparseNlp {
   /// r_k = √max(b_k, 0); false when some interval has r_k + r_{k+1} ≤ 0 (an evaluation error
   /// for Ipopt, which then shortens the step, §O4.5 item 3).
   bool roots(const double* x) {
+    b_.assign(x, x + N_ + 1);
     for (int k = 0; k <= N_; ++k) r_[k] = std::sqrt(std::max(x[k], 0.0));
     for (int k = 0; k < N_; ++k)
       if (!(r_[k] + r_[k + 1] > 0)) return false;
@@ -63,17 +103,16 @@ class ToppNlp final : public SparseNlp {
   bool objective(const double* x, bool, double& f) override {
     if (!roots(x)) return false;
     f = 0;
-    for (int k = 0; k < N_; ++k) f += 2 * delta(k) / (r_[k] + r_[k + 1]);  // φ_k = 2Δ_k/S_k
+    for (int k = 0; k < N_; ++k) f += intervalCost(k, nullptr, nullptr);
     return true;
   }
   bool gradient(const double* x, bool, double* g) override {
     if (!roots(x)) return false;
     std::fill(g, g + N_ + 1, 0.0);
     for (int k = 0; k < N_; ++k) {
-      const double S = r_[k] + r_[k + 1], d = delta(k);
-      // ∂φ_k/∂b_k = −Δ_k/(S_k² r_k); 0 for a fixed b = 0 (never 1/√0, item 1)
-      if (r_[k] > 0 && !fixed_[k]) g[k] += -d / (S * S * r_[k]);
-      if (r_[k + 1] > 0 && !fixed_[k + 1]) g[k + 1] += -d / (S * S * r_[k + 1]);
+      double dk = 0, dk1 = 0;
+      intervalCost(k, &dk, &dk1);
+      g[k] += dk, g[k + 1] += dk1;
     }
     return true;
   }
@@ -100,7 +139,8 @@ class ToppNlp final : public SparseNlp {
   }
   bool constraintsLinear() const override { return true; }
 
-  bool hasExactHessian() const override { return true; }
+  /// Exact for the time objective; the energy term uses L-BFGS (§O4.5).
+  bool hasExactHessian() const override { return p_.w_energy == 0; }
   int hessianNonzeros() const override { return 2 * N_ + 1; }
   /// (k, k) for k = 0..N at entries 0..N, then (k+1, k) for k = 0..N−1.
   void hessianStructure(int* rows, int* cols) const override {
@@ -113,6 +153,7 @@ class ToppNlp final : public SparseNlp {
   bool hessianValues(const double* x, bool, double sigma, const double*, bool, double* v) override {
     if (!roots(x)) return false;
     std::fill(v, v + 2 * N_ + 1, 0.0);
+    sigma *= p_.w_time;
     for (int k = 0; k < N_; ++k) {
       const double S = r_[k] + r_[k + 1], d = delta(k), S2 = S * S, S3 = S2 * S;
       const bool lk = r_[k] > 0 && !fixed_[k], lk1 = r_[k + 1] > 0 && !fixed_[k + 1];
@@ -127,13 +168,41 @@ class ToppNlp final : public SparseNlp {
  private:
   double delta(int k) const { return p_.grid[k + 1] - p_.grid[k]; }
 
+  /// A_k, B_k, g_k of the scheme's torque on each interval (columns) and W (§O4.4 rows):
+  /// midpoint τ(s_{k+½}) with b_{k+½} = (b_k + b_{k+1})/2; otherwise τ(s_k) with (a_k, b_k).
+  void energyTerms() {
+    const bool mid = p_.scheme == ToppScheme::Midpoint;
+    const PointCoefficients& at = mid ? pc_.mid : pc_.grid;
+    const int n = static_cast<int>(at.m.rows());
+    A_.resize(n, N_), B_.resize(n, N_), G_.resize(n, N_);
+    for (int k = 0; k < N_; ++k) {
+      const double d = delta(k);
+      for (int i = 0; i < n; ++i) {
+        const double m = at.m(i, k), c = at.c(i, k);
+        A_(i, k) = mid ? -m / (2 * d) + c / 2 : -m / (2 * d) + c;
+        B_(i, k) = mid ? m / (2 * d) + c / 2 : m / (2 * d);
+        G_(i, k) = at.g(i, k);
+      }
+    }
+    W_ = VecX::Ones(n);
+    const PathLimits& l = p_.limits;
+    for (int i = 0; i < n; ++i) {
+      double ref = 0;
+      if (l.tau_max.size() && std::isfinite(l.tau_max[i])) ref = std::max(ref, std::abs(l.tau_max[i]));
+      if (l.tau_min.size() && std::isfinite(l.tau_min[i])) ref = std::max(ref, std::abs(l.tau_min[i]));
+      if (ref > 0) W_[i] = 1 / (ref * ref);
+    }
+  }
+
   const ToppProblem& p_;
   const PathCoefficients& pc_;
   const StageRows& rows_;
   const std::vector<double>* start_;
   int N_;
   std::vector<bool> fixed_;
-  std::vector<double> value_, r_;
+  std::vector<double> value_, r_, b_;
+  MatX A_, B_, G_;
+  VecX W_;
 };
 
 }  // namespace
@@ -173,7 +242,9 @@ ToppResult solveToppConvex(const ToppProblem& p, const SolverOptions& options, c
     return r;
   }
   ToppNlp nlp(p, pc, rows, b_start);
-  SolveSummary summary = solveNlp(nlp, options);
+  SolverOptions o = options;
+  if (p.w_energy > 0 && o.hessian == Hessian::Exact) o.hessian = Hessian::LimitedMemory;  // §O4.5
+  SolveSummary summary = solveNlp(nlp, o);
   r.runtime_setup = seconds(t0, t1);
   r.runtime_solve = seconds(t1, Clock::now());
   r.status = summary.status;
@@ -185,6 +256,7 @@ ToppResult solveToppConvex(const ToppProblem& p, const SolverOptions& options, c
     for (int k = 0; k < N; ++k) r.a[k] = (r.b[k + 1] - r.b[k]) / (2 * (p.grid[k + 1] - p.grid[k]));  // (§O4.4)
     r.t = toppTimes(r.s, r.b);
     r.duration = r.t.back();
+    r.energy = nlp.energy(r.b.data());
     r.message = std::string(name(summary.status)) + ": T = " + num(r.duration, 8) + " s (convex, " + toString(p.scheme) + ", " +
                 std::to_string(N) + " intervals, " + std::to_string(summary.iterations) + " Ipopt iterations)";
   } else if (succeeded(summary.status)) {

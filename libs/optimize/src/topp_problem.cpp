@@ -62,6 +62,10 @@ void validate(const ToppProblem& p) {
   const GeometricPath& path = *p.path;
   const int n = path.dof();
   const PathLimits& l = p.limits;
+  if (!(p.w_time >= 0) || !(p.w_energy >= 0) || !(p.w_time + p.w_energy > 0))
+    throwBadInput("objective: expected time >= 0 and energy >= 0, at least one of them > 0");
+  if (p.w_energy > 0 && !l.hasTorque())
+    throwBadInput("objective.energy: the energy term ∫‖τ‖² dt needs torque limits (tau_max), which also normalise it");
   requireLength(l.qd_max, n, "qd_max");
   requireLength(l.qdd_min, n, "qdd_min");
   requireLength(l.qdd_max, n, "qdd_max");

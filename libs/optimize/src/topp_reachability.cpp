@@ -91,6 +91,7 @@ std::vector<double> toppTimes(const std::vector<double>& s, const std::vector<do
 ToppResult solveToppReachability(const ToppProblem& p) {
   const Clock::time_point t0 = Clock::now();
   validate(p);
+  if (p.w_energy > 0) throwBadInput("objective.energy: the reachability passes are time-optimal only; expected method: convex");
   const PathCoefficients pc = computePathCoefficients(p);
   const StageRows rows = buildStageRows(pc, p);
   ToppResult r = solveToppReachability(p, pc, rows);

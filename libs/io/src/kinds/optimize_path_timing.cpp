@@ -276,6 +276,16 @@ Setup readSetup(const Value& root, const ProblemContext& context) {
   }
 
   if (auto m = root.find("method")) s.method = m->choice({"reachability", "convex", "both"});
+  if (auto o = root.find("objective")) {  // J = w_T·T + w_E·∫‖τ‖²_W dt (§O4.3)
+    o->allowKeys({"time", "energy"});
+    if (auto x = o->find("time")) s.problem.w_time = x->nonNegative();
+    if (auto x = o->find("energy")) {
+      s.problem.w_energy = x->nonNegative();
+      if (s.problem.w_energy > 0 && s.method != "convex") x->fail("energy > 0 requires method: convex (the reachability passes are time-optimal only)");
+      if (s.problem.w_energy > 0 && !s.problem.limits.hasTorque()) x->fail("the energy term needs torque limits (limits.tau_max), which also normalise it");
+    }
+    if (!(s.problem.w_time + s.problem.w_energy > 0)) o->fail("expected time > 0 or energy > 0");
+  }
   if (auto sv = root.find("solver")) {
     sv->allowKeys({"tol", "max_iter"});
     if (s.method == "reachability") sv->fail("solver options apply to method: convex or both");
@@ -368,6 +378,9 @@ void solve(const Setup& setup, Output& out, const ProblemContext& context) {
   j["exit_code"] = 0;
   j["duration"] = r.duration;
   j["method"] = setup.method;
+  if (p.w_energy > 0)
+    j["objective"] = {{"time", p.w_time}, {"energy", p.w_energy}, {"energy_integral", r.energy},
+                      {"value", p.w_time * r.duration + p.w_energy * r.energy}, {"normalise", "limits"}};
   j["model"] = p.robot ? nlohmann::json{{"gravity", p.dynamics.gravity},
                                         {"armature", p.armature_diagonal && p.dynamics.armature ? nlohmann::json("diagonal") : nlohmann::json(p.dynamics.armature)},
                                         {"friction", p.dynamics.friction ? "coulomb" : "none"}}
@@ -502,7 +515,7 @@ ProblemKind optimizePathTimingKind() {
   ProblemKind kind;
   kind.name = "optimize.path_timing";
   kind.summary = "time-optimal timing of a fixed joint path under velocity, acceleration and torque limits (TOPP)";
-  kind.keys = {"robot", "model", "path", "limits", "boundary", "discretisation", "method", "solver", "output"};
+  kind.keys = {"robot", "model", "path", "limits", "boundary", "discretisation", "method", "objective", "solver", "output"};
   kind.parse = [](const Value& root, const ProblemContext& context) -> Job {
     const Setup setup = readSetup(root, context);
     return [setup, context](Output& out) { solve(setup, out, context); };

@@ -41,6 +41,8 @@ struct ToppResult {
   double runtime_setup = 0;  ///< s (wall): path coefficients and rows
   double runtime_solve = 0;  ///< s (wall): the passes, or the NLP solve
   std::optional<ToppFailure> failed_at;
+  /// ∫‖τ‖²_W dt of the scheme's torques, Σ_k ‖τ_k‖²_W Δt_k (convex with w_energy > 0; else 0).
+  double energy = 0;
 
   bool ok() const { return succeeded(status); }
 };

@@ -45,6 +45,11 @@ struct ToppProblem {
   /// one of them (b = 0 there).
   std::vector<double> grid;
   ToppScheme scheme = ToppScheme::Midpoint;
+  /// Objective (§O4.3) J = w_time·T + w_energy·∫‖τ‖²_W dt with W_i = 1/τref_i², τref_i =
+  /// max(|τmin_i|, |τmax_i|) (1 where unbounded): the energy term needs torque limits and the
+  /// convex method (the reachability passes are time-optimal only).
+  double w_time = 1.0;
+  double w_energy = 0.0;
 };
 
 /// N + 1 uniformly spaced gridpoints over [path.sStart(), path.sEnd()].

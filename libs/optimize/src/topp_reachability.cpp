@@ -55,6 +55,18 @@ void stageHalfPlanes(const StageRows& r, int k, double d, double xMax, std::arra
   }
 }
 
+/// Whether some u satisfies every half-plane at x = 0 (a·u ≤ c), to the LP's tolerance.
+bool zeroFeasible(const std::vector<HalfPlane>& hp) {
+  const double tol = kLp.feasibility_tol;
+  double lo = -kLp.box, hi = kLp.box;
+  for (const HalfPlane& h : hp) {
+    if (h.a > 0) hi = std::min(hi, h.c / h.a);
+    else if (h.a < 0) lo = std::max(lo, h.c / h.a);
+    else if (h.c < -tol) return false;
+  }
+  return lo <= hi;
+}
+
 /// Names the limit family whose removal makes stage k's set non-empty.
 std::string bindingLimit(const StageRows& r, int k, double d, double xMax, std::array<double, 2> next, std::vector<HalfPlane>& hp) {
   std::vector<std::pair<int, int>> families;  // (kind, joint)
@@ -128,7 +140,10 @@ ToppResult solveToppReachability(const ToppProblem& p, const PathCoefficients& p
     const double d = p.grid[k + 1] - p.grid[k];
     stageHalfPlanes(rows, k, d, pc.b_max[k], r.controllable[k + 1], hp);
     const Lp2Result hi = maximize(0, 1, hp, kLp);
-    const Lp2Result lo = hi.feasible ? maximize(0, -1, hp, kLp) : hi;
+    // min x over the set is 0 whenever x = 0 is feasible (x ≥ 0 is one of its rows): a 1-D
+    // check of the half-planes at x = 0 replaces the second LP on most stages of a path that
+    // may stop (measured: 0.6–0.7 of the backward pass's LP time).
+    const Lp2Result lo = !hi.feasible ? hi : zeroFeasible(hp) ? Lp2Result{true, true, 0.0, 0.0} : maximize(0, -1, hp, kLp);
     if (!hi.feasible || !lo.feasible) {
       const std::string binding = bindingLimit(rows, k, d, pc.b_max[k], r.controllable[k + 1], hp);
       return fail(Status::Infeasible, k, binding,

@@ -93,8 +93,8 @@ std::string num(double v, int precision = 6) {
 class CollocationNlp final : public SparseNlp {
  public:
   CollocationNlp(const CollocationProblem& p, const Transcription& tr, CollocationFunctions& fn, const TimeLayout& tl,
-                 std::vector<double> start)
-      : p_(p), tr_(tr), fn_(fn), tl_(tl), start_(std::move(start)) {}
+                 std::vector<double> start, std::vector<FrameTarget> targets)
+      : p_(p), tr_(tr), fn_(fn), tl_(tl), start_(std::move(start)), targets_(std::move(targets)) {}
 
   int numVariables() const override { return tr_.numVariables(); }
   int numConstraints() const override { return tr_.numConstraints(); }
@@ -119,27 +119,32 @@ class CollocationNlp final : public SparseNlp {
       for (int i = 0; i < n; ++i) {
         xl[tr_.qIndex(pt, i)] = l.q_min[i], xu[tr_.qIndex(pt, i)] = l.q_max[i];
         xl[tr_.qdIndex(pt, i)] = -l.qd_max[i], xu[tr_.qdIndex(pt, i)] = l.qd_max[i];
-        xl[tr_.qddIndex(pt, i)] = -l.qdd_max[i], xu[tr_.qddIndex(pt, i)] = l.qdd_max[i];
+        if (!tr_.forward()) xl[tr_.qddIndex(pt, i)] = -l.qdd_max[i], xu[tr_.qddIndex(pt, i)] = l.qdd_max[i];
         xl[tr_.tauIndex(pt, i)] = l.tau_min[i], xu[tr_.tauIndex(pt, i)] = l.tau_max[i];
       }
     // Boundary states and vias as fixed bounds (§O2.6): never as rows.
     const auto fix = [&](int node, const BoundaryState& s) {
       const int pt = tr_.pointOfNode(node);
       for (int i = 0; i < n; ++i) {
-        xl[tr_.qIndex(pt, i)] = xu[tr_.qIndex(pt, i)] = s.q[i];
+        if (!s.frame) xl[tr_.qIndex(pt, i)] = xu[tr_.qIndex(pt, i)] = s.q[i];  // a frame: rows, q free
         if (s.qd) xl[tr_.qdIndex(pt, i)] = xu[tr_.qdIndex(pt, i)] = (*s.qd)[i];
-        if (s.qdd) xl[tr_.qddIndex(pt, i)] = xu[tr_.qddIndex(pt, i)] = (*s.qdd)[i];
+        if (s.qdd && !tr_.forward()) xl[tr_.qddIndex(pt, i)] = xu[tr_.qddIndex(pt, i)] = (*s.qdd)[i];
       }
     };
     fix(0, p_.start);
     fix(tr_.numIntervals(), p_.goal);
     for (std::size_t v = 0; v < p_.vias.size(); ++v) {
-      BoundaryState s{p_.vias[v].q, std::nullopt, std::nullopt};
+      BoundaryState s{p_.vias[v].q, std::nullopt, std::nullopt, p_.vias[v].frame};
       if (p_.vias[v].stop) s.qd = VecX::Zero(n);
       fix(tr_.firstNode(static_cast<int>(v) + 1), s);
     }
     std::fill(gl, gl + tr_.timeRow(), 0.0);
     std::fill(gu, gu + tr_.timeRow(), 0.0);
+    for (int pt = 0; pt < tr_.numPoints() && tr_.forward() && tr_.hasDynamicsRows(); ++pt)
+      for (int i = 0; i < n; ++i)  // FD form: q̈min ≤ FD(q, qd, tau) ≤ q̈max as rows (§O2.5)
+        gl[tr_.dynamicsRow(pt) + i] = -l.qdd_max[i], gu[tr_.dynamicsRow(pt) + i] = l.qdd_max[i];
+    for (std::size_t f = 0; f < targets_.size(); ++f)  // equalities, tolerance bands, safeguards (§O2.6)
+      frameRowBounds(targets_[f], gl + tr_.frameRow(static_cast<int>(f)), gu + tr_.frameRow(static_cast<int>(f)));
     int row = tr_.timeRow();
     for (double t : tl_.timed_values) gl[row] = gu[row] = t, ++row;
     if (tl_.total_row) gl[row] = tl_.total_lo, gu[row] = tl_.total_hi;
@@ -175,9 +180,9 @@ class CollocationNlp final : public SparseNlp {
     const int n = tr_.dof();
     for (int phi = 0; phi < tr_.numPhases(); ++phi)
       if (tl_.free[static_cast<std::size_t>(phi)]) v.push_back(phi);
-    const bool tau = fn_.objectiveUsesTorque();
+    const bool tau = fn_.objectiveUsesTorque() || tr_.forward();  // FD(q, qd, tau) is nonlinear in tau
     for (int pt = 0; pt < tr_.numPoints(); ++pt)
-      for (int j = 0; j < (tau ? 4 : 3) * n; ++j) v.push_back(tr_.offset(pt) + j);
+      for (int j = 0; j < (tau ? tr_.blockWidth() : 3 * n); ++j) v.push_back(tr_.offset(pt) + j);
     return v;
   }
 
@@ -187,6 +192,7 @@ class CollocationNlp final : public SparseNlp {
   CollocationFunctions& fn_;
   const TimeLayout& tl_;
   std::vector<double> start_;
+  std::vector<FrameTarget> targets_;
 };
 
 /// Times of every point for phase durations T_φ.
@@ -278,9 +284,22 @@ CollocationResult solveTrajectory(const CollocationProblem& p, const SolverOptio
 
   const TimeLayout tl = layoutTime(p);
   const std::vector<int> Nphi = allocateIntervals(p, guess.phase_durations);
-  const Transcription tr(n, p.scheme, Nphi, tl.free, tl.timed_vias, tl.total_row);
+  // Tool-frame rows: the goal's on node N, then each frame via's on its node (§O2.6, §O2.7).
+  std::vector<FrameTarget> targets;
+  std::vector<FrameRowSet> frameSets;
+  const int Ntotal = std::accumulate(Nphi.begin(), Nphi.end(), 0);
+  if (p.goal.frame) targets.push_back(*p.goal.frame), frameSets.push_back({Ntotal, frameRowCount(*p.goal.frame), -1});
+  for (std::size_t v = 0, node = 0; v < p.vias.size(); ++v) {
+    node += static_cast<std::size_t>(Nphi[v]);
+    if (p.vias[v].frame)
+      targets.push_back(*p.vias[v].frame),
+          frameSets.push_back({static_cast<int>(node), frameRowCount(*p.vias[v].frame), static_cast<int>(v)});
+  }
+  const bool qddRows = p.form == DynamicsForm::Forward && (p.limits.qdd_max.array().isFinite()).any();
+  const Transcription tr(n, p.scheme, Nphi, tl.free, tl.timed_vias, tl.total_row, frameSets, p.form, qddRows);
   const ObjectiveScales scales = objectiveScales(p, guess);
   CollocationFunctions fn(tr, *p.robot, p.dynamics, p.objective, scales);
+  fn.setFrameTargets(targets);
 
   // Starting point: the guess sampled at the mesh, phase by phase (a time warp maps the
   // guess's phases onto the NLP's start durations, §O5.1 item 3).
@@ -305,12 +324,14 @@ CollocationResult solveTrajectory(const CollocationProblem& p, const SolverOptio
         qd *= c, qdd *= c * c;
         const VecX tau = rnea(*p.robot, q, qd, qdd, p.dynamics);
         double* b = z.data() + tr.offset(pt);
-        for (int i = 0; i < n; ++i) b[i] = q[i], b[n + i] = qd[i], b[2 * n + i] = qdd[i], b[3 * n + i] = tau[i];
+        for (int i = 0; i < n; ++i) b[i] = q[i], b[n + i] = qd[i], b[tr.tauOffset() + i] = tau[i];
+        if (!tr.forward())
+          for (int i = 0; i < n; ++i) b[2 * n + i] = qdd[i];
       }
     }
   }
 
-  CollocationNlp nlp(p, tr, fn, tl, z);
+  CollocationNlp nlp(p, tr, fn, tl, z, targets);
   SolverOptions o = options;
   o.hessian = Hessian::LimitedMemory;
   // hessian: auto with no time term would be the exact Hessian (§O2.10), which collocation
@@ -344,15 +365,32 @@ CollocationResult solveTrajectory(const CollocationProblem& p, const SolverOptio
   r.q.resize(np, n), r.qd.resize(np, n), r.qdd.resize(np, n), r.tau.resize(np, n);
   for (int pt = 0; pt < np; ++pt) {
     const double* b = x.data() + tr.offset(pt);
-    for (int i = 0; i < n; ++i) r.q(pt, i) = b[i], r.qd(pt, i) = b[n + i], r.qdd(pt, i) = b[2 * n + i], r.tau(pt, i) = b[3 * n + i];
+    for (int i = 0; i < n; ++i) r.q(pt, i) = b[i], r.qd(pt, i) = b[n + i], r.tau(pt, i) = b[tr.tauOffset() + i];
     r.point_is_midpoint.push_back(tr.isMidpoint(pt));
   }
+  r.qdd = fn.accelerations(x.data());  // the variables, or FD(q, qd, tau) in the FD form
+  // Point blocks [q | qd | qdd | tau] in either form, for the interpolant below.
+  std::vector<double> blocks(static_cast<std::size_t>(np * 4 * n));
+  for (int pt = 0; pt < np; ++pt)
+    for (int i = 0; i < n; ++i) {
+      double* b = blocks.data() + pt * 4 * n;
+      b[i] = r.q(pt, i), b[n + i] = r.qd(pt, i), b[2 * n + i] = r.qdd(pt, i), b[3 * n + i] = r.tau(pt, i);
+    }
+  const auto block = [&](int pt) { return blocks.data() + pt * 4 * n; };
   for (int k = 0; k < tr.numIntervals(); ++k) {
     if (k == 0) r.point_phase.assign(static_cast<std::size_t>(np), 0);
     const int phi = tr.phaseOfInterval(k);
     r.point_phase[static_cast<std::size_t>(tr.pointOfNode(k + 1))] = phi;
     if (p.scheme == Scheme::HermiteSimpson) r.point_phase[static_cast<std::size_t>(tr.midpointOf(k))] = phi;
   }
+
+  // Tool-frame errors at the returned nodes.
+  if (p.goal.frame) r.goal_frame_error = frameError(*p.robot, *p.goal.frame, r.q.row(tr.pointOfNode(tr.numIntervals())).transpose());
+  for (std::size_t v = 0; v < p.vias.size(); ++v)
+    r.via_frame_errors.push_back(p.vias[v].frame ? std::optional<FrameError>(frameError(
+                                                       *p.robot, *p.vias[v].frame,
+                                                       r.q.row(tr.pointOfNode(tr.firstNode(static_cast<int>(v) + 1))).transpose()))
+                                                 : std::nullopt);
 
   // Residuals and the largest violations at the returned point (§O5.4).
   std::vector<double> g(static_cast<std::size_t>(tr.numConstraints()));
@@ -365,24 +403,28 @@ CollocationResult solveTrajectory(const CollocationProblem& p, const SolverOptio
     const auto u = static_cast<std::size_t>(row);
     const double v = std::max(gl[u] - g[u], g[u] - gu[u]);
     const RowInfo info = tr.rowInfo(row);
-    if (info.kind == RowKind::Dynamics) L.max_dynamics_residual = std::max(L.max_dynamics_residual, std::abs(g[u]));
-    else if (info.kind != RowKind::ViaTime && info.kind != RowKind::TotalTime) L.max_defect = std::max(L.max_defect, std::abs(g[u]));
+    if (info.kind == RowKind::Dynamics) {  // FD form: q̈-limit rows, no residual
+      if (!tr.forward()) L.max_dynamics_residual = std::max(L.max_dynamics_residual, std::abs(g[u]));
+    } else if (info.kind != RowKind::ViaTime && info.kind != RowKind::TotalTime && info.kind != RowKind::Frame) L.max_defect = std::max(L.max_defect, std::abs(g[u]));
     if (v <= 0) continue;
     Violation w;
-    w.kind = info.kind == RowKind::Dynamics ? "dynamics" : info.kind == RowKind::ViaTime ? "via time"
-             : info.kind == RowKind::TotalTime ? "duration" : "defect";
+    w.kind = info.kind == RowKind::Dynamics ? (tr.forward() ? "acceleration limit" : "dynamics") : info.kind == RowKind::ViaTime ? "via time"
+             : info.kind == RowKind::TotalTime ? "duration"
+             : info.kind == RowKind::Frame ? (info.via < 0 ? "goal frame" : "via frame") : "defect";
     w.joint = info.joint;
     w.point = info.point;
     w.t = info.point >= 0 ? r.point_times[static_cast<std::size_t>(info.point)] : kNaN;
     w.amount = v;
     all.push_back(w);
   }
-  static const char* kinds[4] = {"position bound", "velocity bound", "acceleration bound", "torque bound"};
+  static const char* kindsID[4] = {"position bound", "velocity bound", "acceleration bound", "torque bound"};
+  static const char* kindsFD[3] = {"position bound", "velocity bound", "torque bound"};
   for (int pt = 0; pt < np; ++pt)
-    for (int j = 0; j < 4 * n; ++j) {
+    for (int j = 0; j < tr.blockWidth(); ++j) {
       const auto u = static_cast<std::size_t>(tr.offset(pt) + j);
       const double v = std::max(xl[u] - x[u], x[u] - xu[u]);
-      if (v > 0) all.push_back({kinds[j / n], j % n, pt, r.point_times[static_cast<std::size_t>(pt)], v});
+      if (v > 0)
+        all.push_back({tr.forward() ? kindsFD[j / n] : kindsID[j / n], j % n, pt, r.point_times[static_cast<std::size_t>(pt)], v});
     }
   std::sort(all.begin(), all.end(), [](const Violation& a, const Violation& b) { return a.amount > b.amount; });
   if (all.size() > 5) all.resize(5);
@@ -415,9 +457,9 @@ CollocationResult solveTrajectory(const CollocationProblem& p, const SolverOptio
     VecX tau(n);
     for (int k = 0; k < tr.numIntervals(); ++k) {
       const double h = fn.step(x.data(), tr.phaseOfInterval(k));
-      const double* A = x.data() + tr.offset(tr.pointOfNode(k));
-      const double* B = x.data() + tr.offset(tr.pointOfNode(k + 1));
-      const double* C = p.scheme == Scheme::HermiteSimpson ? x.data() + tr.offset(tr.midpointOf(k)) : A;
+      const double* A = block(tr.pointOfNode(k));
+      const double* B = block(tr.pointOfNode(k + 1));
+      const double* C = p.scheme == Scheme::HermiteSimpson ? block(tr.midpointOf(k)) : A;
       for (int s = 1; s <= 10; ++s) {
         interpolate(p.scheme, n, h, A, C, B, h * s / 10.0, q, qd, qdd);
         if (s == 10)

@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <sstream>
 
@@ -50,6 +52,36 @@ std::optional<VecX> readRate(const std::optional<Value>& v, int n, bool allowFre
   return v->vector(n);
 }
 
+/// A tool-frame target (§O2.6, §O9.1): `frame` (T_BE′ in the base frame), `tool` (T_mE′,
+/// default the robot's), `match` (subset of x, y, z plus at most one of rot | z_axis; default
+/// [x, y, z, rot]), `tolerance: {position, orientation}` (default 0: equalities).
+FrameTarget readFrameTarget(const Value& v, const Robot& robot) {
+  FrameTarget t;
+  t.target = v.at("frame", "").frame();
+  t.tool = v.has("tool") ? v.at("tool", "").frame() : robot.tool;
+  if (auto m = v.find("match")) {
+    t.position = {false, false, false};
+    t.orientation = FrameTarget::Orientation::None;
+    for (const Value& item : m->list(1)) {
+      const std::string c = item.choice({"x", "y", "z", "rot", "z_axis"});
+      if (c == "rot" || c == "z_axis") {
+        if (t.orientation != FrameTarget::Orientation::None) item.fail("match takes at most one of rot | z_axis");
+        t.orientation = c == "rot" ? FrameTarget::Orientation::Full : FrameTarget::Orientation::ZAxis;
+      } else {
+        bool& b = t.position[static_cast<std::size_t>(c[0] - 'x')];
+        if (b) item.fail("'" + c + "' is listed twice");
+        b = true;
+      }
+    }
+  }
+  if (auto tol = v.find("tolerance")) {
+    tol->allowKeys({"position", "orientation"});
+    if (auto x = tol->find("position")) t.position_tol = x->nonNegative();
+    if (auto x = tol->find("orientation")) t.orientation_tol = x->nonNegative();
+  }
+  return t;
+}
+
 BoundaryState readState(const Value& v, int n, KeyLocations& keys, const std::string& key) {
   v.allowKeys({"q", "qd", "qdd"});
   BoundaryState s;
@@ -73,7 +105,7 @@ struct Setup {
   bool time_scaling = true;
   std::optional<JointSamples> guess_samples;
   double sample_dt = 0.001;
-  bool write_trajectory = true, write_nodes = true, write_plot = true;
+  bool write_trajectory = true, write_nodes = true, write_plot = true, write_ipopt_log = false;
   std::string reg_torque = "auto";
   std::vector<std::string> warnings;
 };
@@ -137,15 +169,43 @@ Setup parse(const Value& root, const ProblemContext& context) {
   }
 
   p.start = readState(root.at("start", "the start state {q: [...], qd: 0, qdd: free}"), n, keys, "start");
-  p.goal = readState(root.at("goal", "the goal state {q: [...], qd: 0, qdd: free}"), n, keys, "goal");
+  {
+    const Value goal = root.at("goal", "the goal state {q: [...] | frame: FRAME, qd: 0, qdd: free}");
+    if (goal.has("q") == goal.has("frame"))
+      goal.fail("expected exactly one of 'q' (a joint vector) or 'frame' (the tool frame T_BE in the base frame)");
+    if (goal.has("q")) {
+      for (const char* k : {"tool", "match", "tolerance", "branch"})
+        if (goal.has(k)) goal.at(k, "").fail(std::string("'") + k + "' applies to a 'frame' goal only");
+      p.goal = readState(goal, n, keys, "goal");
+    } else {
+      goal.allowKeys({"frame", "tool", "match", "tolerance", "branch", "qd", "qdd"});
+      if (auto b = goal.find("branch")) b->choice({"auto"});
+      p.goal.frame = readFrameTarget(goal, s.robot);
+      p.goal.q = p.start.q;
+      p.goal.qd = readRate(goal.find("qd"), n, true, VecX::Zero(n));
+      p.goal.qdd = readRate(goal.find("qdd"), n, true, std::nullopt);
+      keys.add("goal", goal);
+      keys.add("goal.q", goal.at("frame", ""));
+      if (auto x = goal.find("qd")) keys.add("goal.qd", *x);
+      if (auto x = goal.find("qdd")) keys.add("goal.qdd", *x);
+    }
+  }
   if (auto vias = root.find("vias")) {
     const std::vector<Value> items = vias->list();
     for (std::size_t k = 0; k < items.size(); ++k) {
       const Value& v = items[k];
       const std::string key = "vias[" + std::to_string(k) + "]";
-      v.allowKeys({"q", "time", "stop", "intervals"});
+      v.allowKeys({"q", "frame", "tool", "match", "tolerance", "time", "stop", "intervals"});
+      if (v.has("q") == v.has("frame"))
+        v.fail("expected exactly one of 'q' (a joint vector) or 'frame' (the tool frame T_BE in the base frame)");
       Via via;
-      via.q = v.at("q", "the via's joint positions").angles(n);
+      if (v.has("q")) {
+        for (const char* k : {"tool", "match", "tolerance"})
+          if (v.has(k)) v.at(k, "").fail(std::string("'") + k + "' applies to a 'frame' via only");
+        via.q = v.at("q", "the via's joint positions").angles(n);
+      } else {
+        via.frame = readFrameTarget(v, s.robot);
+      }
       if (auto t = v.find("time"); t && !(t->isScalar() && t->string() == "free")) via.time = t->positive();
       if (auto x = v.find("stop")) via.stop = x->boolean();
       if (auto x = v.find("intervals")) {
@@ -153,7 +213,7 @@ Setup parse(const Value& root, const ProblemContext& context) {
         if (*via.intervals < 1) x->fail("expected at least 1 interval");
       }
       keys.add(key, v);
-      keys.add(key + ".q", v.at("q", ""));
+      keys.add(key + ".q", v.at(v.has("q") ? "q" : "frame", ""));
       if (auto t = v.find("time")) keys.add(key + ".time", *t);
       p.vias.push_back(via);
     }
@@ -208,7 +268,10 @@ Setup parse(const Value& root, const ProblemContext& context) {
       p.scheme = sc == "hermite_simpson" ? Scheme::HermiteSimpson
                  : sc == "linear_acceleration" ? Scheme::LinearAcceleration : Scheme::Trapezoidal;
     }
-    if (auto x = tr->find("dynamics")) x->choice({"inverse"});
+    if (auto x = tr->find("dynamics")) {
+      p.form = x->choice({"inverse", "forward"}) == "forward" ? DynamicsForm::Forward : DynamicsForm::Inverse;
+      keys.add("transcription.dynamics", *x);
+    }
     if (auto x = tr->find("torque_variables"); x && !x->boolean()) x->fail("only torque_variables: true is implemented");
     if (auto x = tr->find("intervals")) {
       p.intervals = x->integer();
@@ -217,6 +280,7 @@ Setup parse(const Value& root, const ProblemContext& context) {
     }
   }
   keys.add("transcription.intervals", root);
+  keys.add("transcription.dynamics", root);
 
   if (auto g = root.find("initial_guess")) {
     g->allowKeys({"from", "blend", "file", "time_scaling"});
@@ -299,7 +363,8 @@ Setup parse(const Value& root, const ProblemContext& context) {
     if (auto f = out->find("files")) {
       s.write_trajectory = s.write_nodes = s.write_plot = false;
       for (const Value& item : f->list()) {
-        const std::string w = item.choice({"trajectory", "nodes", "plot"});
+        const std::string w = item.choice({"trajectory", "nodes", "plot", "ipopt_log"});
+        if (w == "ipopt_log") s.write_ipopt_log = true;
         if (w == "trajectory") s.write_trajectory = true;
         if (w == "nodes") s.write_nodes = true;
         if (w == "plot") s.write_plot = true;
@@ -309,12 +374,40 @@ Setup parse(const Value& root, const ProblemContext& context) {
 
   p.robot = &s.robot;
   try {
+    guessFrameWaypoints(p);
     s.warnings = checkWellPosed(p);
   } catch (const Error& e) {
     keys.rethrow(e);
   }
   return s;
 }
+
+/// A temporary file for Ipopt's `output_file`, removed when it goes out of scope.
+class IpoptLogFile {
+ public:
+  explicit IpoptLogFile(bool enabled) {
+    if (!enabled) return;
+    static int counter = 0;
+    path_ = (std::filesystem::temp_directory_path() /
+             ("trajkit-ipopt-" + std::to_string(getpid()) + "-" + std::to_string(++counter) + ".log"))
+                .string();
+  }
+  ~IpoptLogFile() {
+    if (!path_.empty()) std::filesystem::remove(path_);
+  }
+  IpoptLogFile(const IpoptLogFile&) = delete;
+  IpoptLogFile& operator=(const IpoptLogFile&) = delete;
+  const std::string& path() const { return path_; }
+  std::string read() const {
+    std::ifstream in(path_);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+
+ private:
+  std::string path_;
+};
 
 InitialGuess makeGuess(const Setup& s, const CollocationProblem& p) {
   InitialGuess g;
@@ -354,7 +447,7 @@ void writeResult(const Setup& s, const CollocationProblem& p, const CollocationR
   const TranscriptionInfo& t = r.transcription;
   std::ostringstream hash;
   hash << std::hex << t.structure_hash;
-  j["transcription"] = {{"scheme", schemeName(p.scheme)}, {"dynamics", "inverse"}, {"torque_variables", true},
+  j["transcription"] = {{"scheme", schemeName(p.scheme)}, {"dynamics", p.form == DynamicsForm::Forward ? "forward" : "inverse"}, {"torque_variables", true},
                         {"intervals", t.intervals}, {"points", t.points}, {"variables", t.variables},
                         {"constraints", t.constraints}, {"jacobian_nonzeros", t.jacobian_nonzeros},
                         {"hessian_nonzeros", t.hessian_nonzeros}, {"structure_hash", hash.str()}};
@@ -382,8 +475,24 @@ void writeResult(const Setup& s, const CollocationProblem& p, const CollocationR
                  {"qdd_max_abs", toJson(L.qdd_max_abs)},
                  {"saturated_points", {{"tau", L.saturated_tau}, {"qd", L.saturated_qd}}},
                  {"exceeded_between_points", L.exceeded_between_points}};
-  j["boundary"] = {{"max_node_mismatch", L.max_node_mismatch}, {"max_defect", L.max_defect},
+  const auto frameJson = [](const std::optional<FrameError>& e, bool position) -> nlohmann::json {
+    const double x = !e ? std::nan("") : position ? e->position : e->orientation;
+    return std::isnan(x) ? nlohmann::json() : nlohmann::json(x);
+  };
+  j["boundary"] = {{"goal_position_error_m", frameJson(r.goal_frame_error, true)},
+                   {"goal_orientation_error_rad", frameJson(r.goal_frame_error, false)},
+                   {"max_node_mismatch", L.max_node_mismatch}, {"max_defect", L.max_defect},
                    {"max_dynamics_residual", L.max_dynamics_residual}};
+  if (!p.vias.empty()) {
+    nlohmann::json vias = nlohmann::json::array();
+    double t = 0;
+    for (std::size_t v = 0; v < p.vias.size(); ++v) {
+      t += r.phase_durations[v];
+      vias.push_back({{"time", t}, {"position_error_m", frameJson(r.via_frame_errors[v], true)},
+                      {"orientation_error_rad", frameJson(r.via_frame_errors[v], false)}});
+    }
+    j["vias"] = vias;
+  }
   j["initial_guess"] = {{"source", r.guess_source}, {"T0", r.guess_duration}, {"time_scale", r.guess_time_scale}};
   nlohmann::json viol = nlohmann::json::array();
   for (const Violation& v : sm.worst)
@@ -470,7 +579,13 @@ ProblemKind optimizeTrajectoryKind() {
       for (const std::string& w : s.warnings)
         if (!quiet) std::fprintf(stderr, "trajkit: warning: %s\n", w.c_str());
       StderrProgress progress(10);
-      const CollocationResult r = solveTrajectory(p, s.solver, guess, quiet ? nullptr : &progress);
+      // ipopt_log: Ipopt prints (file_print_level 5) into a private temporary file, which becomes
+      // `ipopt.log` of the output, written atomically with everything else (or not at all).
+      SolverOptions solver = s.solver;
+      const IpoptLogFile log(s.write_ipopt_log);
+      solver.log_file = log.path();
+      const CollocationResult r = solveTrajectory(p, solver, guess, quiet ? nullptr : &progress);
+      if (s.write_ipopt_log) out.addText("ipopt.log", log.read());
       if (!succeeded(r.summary.status))
         throwNumerical(std::string(name(r.summary.status)) + ": " + r.summary.message);
       if (r.summary.status == Status::Acceptable && !quiet)

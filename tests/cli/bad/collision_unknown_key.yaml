@@ -1,5 +1,5 @@
 # exit: 2
-# error: trajkit: error: tests/cli/bad/collision_unknown_key.yaml:10:29: key 'planner.rnage': unknown key 'rnage' (expected one of: name, params, objective, optimize, time_limit, iterations, seed, resolution, motion_check)
+# error: trajkit: error: tests/cli/bad/collision_unknown_key.yaml:10:29: key 'planner.rnage': unknown key 'rnage' (expected one of: name, params, objective, optimize, time_limit, iterations, seed, resolution, motion_check, collision_backend)
 kind: plan.collision_free
 robot: puma_book_cell
 scene:

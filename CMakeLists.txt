@@ -13,6 +13,17 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(BUILD_TESTING "Build the tests" ON)
 option(TRAJKIT_BENCH "Build the benchmarks in bench/ (needs Google Benchmark and Orocos KDL)" ON)
 
+# TRAJKIT_FUZZ: the libFuzzer harnesses of tests/fuzz (clang only, a build directory of its own:
+# every library is instrumented for coverage, ASan and UBSan; README, "Reliability").
+option(TRAJKIT_FUZZ "Build the libFuzzer harnesses fuzz_<name> of tests/fuzz (clang)" OFF)
+if(TRAJKIT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "TRAJKIT_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(TrajkitDependencies)
 include(TrajkitHelpers)

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "common.hpp"
+#include "continuity_output.hpp"
 #include "kinds.hpp"
 #include "design_common.hpp"
 #include "trajkit/control/decentralized_servo.hpp"
@@ -617,6 +618,16 @@ ProblemKind controlSimulateKind() {
       if (!env.empty()) put(log.force);
       put(sig);
       out.addTable("simulation.csv", t);
+      // The integrated q and q̇ are continuous; q̈ steps with the torque held per control period
+      // (the log is at the control instants, each q̈ with the new torque) and inside the
+      // intervals, where Coulomb friction switches with the sign of q̇ and contact forces act, so
+      // the samples need not explain Δq̇. As in dynamics.simulate, such a sampling artefact is
+      // reported in result.json, not on the terminal.
+      writeContinuity(out, {log.t, log.q, log.qd, log.qdd}, {ContinuityGuarantee{true, true, false}},
+                      {"q̈ changes inside the control periods (Coulomb friction switches with the sign of q̇, contact forces), so"
+                       " the logged q̈ need not explain Δq̇; the simulated q̇ is continuous",
+                       "a shorter control_period samples the motion more densely"},
+                      true);
 
       std::vector<int> refCols, actCols, errCols, tauCols;
       for (int i = 0; i < m; ++i) {

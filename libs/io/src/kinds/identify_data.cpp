@@ -134,6 +134,7 @@ identify::MeasuredData readMeasuredCsv(const std::filesystem::path& path, const 
           if (name.rfind(prefix, 0) != 0 || name.size() == prefix.size()) return -1;
           const std::string num = name.substr(prefix.size());
           if (num.find_first_not_of("0123456789") != std::string::npos) return -1;
+          if (num.size() > 6) return -2;  // no robot has a millionth joint (and std::stoi would throw; found by fuzz_csv)
           const int j = std::stoi(num);
           return j >= 1 && j <= n ? j - 1 : -2;
         };

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "common.hpp"
+#include "continuity_output.hpp"
 #include "kinds.hpp"
 #include "trajkit/core/error.hpp"
 #include "trajkit/optimize/nlp.hpp"
@@ -424,6 +425,9 @@ void solve(const Setup& setup, Output& out, const ProblemContext& context) {
   std::vector<std::pair<std::string, MatX>> extra;
   if (p.robot) extra.push_back({"tau", tr.tau});
   out.addTable("trajectory.csv", jointTrajectoryTable({tr.t, tr.q, tr.qd, tr.qdd}, extra));
+  // q̇ = q′ṡ is continuous (ṡ is, and b = 0 at a corner of the path); q̈ = q′s̈ + q″ṡ² steps
+  // with s̈ = a_k at every gridpoint (spec/70 O4.8).
+  writeContinuity(out, {tr.t, tr.q, tr.qd, tr.qdd}, {ContinuityGuarantee{true, true, false}}, {}, context.quiet);
 
   // phase_plane.csv: k, s, b, sd, a (on [s_k, s_{k+1}]; the last row repeats a_{N−1}), t, b_max (, K_lo, K_hi)
   const int K = static_cast<int>(r.s.size());

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "common.hpp"
+#include "continuity_output.hpp"
 #include "kinds.hpp"
 #include "plan_common.hpp"
 #include "trajkit/core/error.hpp"
@@ -329,7 +330,7 @@ InitialGuess makeGuess(const Setup& s, const CollocationProblem& p) {
   return g;
 }
 
-void writeResult(const Setup& s, const CollocationProblem& p, const CollocationResult& r, Output& out) {
+void writeResult(const Setup& s, const CollocationProblem& p, const CollocationResult& r, Output& out, bool quiet) {
   const int n = p.dof();
   nlohmann::json& j = out.result();
   const SolveSummary& sm = r.summary;
@@ -400,8 +401,18 @@ void writeResult(const Setup& s, const CollocationProblem& p, const CollocationR
 
   if (s.write_trajectory) {
     const SampledTrajectory st = r.sample(s.sample_dt);
-    out.addTable("trajectory.csv", jointTrajectoryTable({Eigen::Map<const VecX>(st.t.data(), static_cast<Eigen::Index>(st.t.size())), st.q, st.qd, st.qdd},
-                                                        {{"tau", st.tau}}));
+    const JointSamples js{Eigen::Map<const VecX>(st.t.data(), static_cast<Eigen::Index>(st.t.size())), st.q, st.qd, st.qdd};
+    out.addTable("trajectory.csv", jointTrajectoryTable(js, {{"tau", st.tau}}));
+    // The interpolant of §O2.12: q̈ is continuous in every scheme (piecewise linear through the
+    // nodes, or the HS quadratic); (T) integrates q, q̇ from each interval's start node, so at
+    // the next node they step by the transcription error (boundary.max_node_mismatch).
+    const bool exact = p.scheme != Scheme::Trapezoidal;
+    writeContinuity(out, js, {ContinuityGuarantee{exact, exact, true}},
+                    exact ? ContinuityNote{}
+                          : ContinuityNote{"trapezoidal collocation (spec/70 O2.12): q and q̇ are integrated from each interval's"
+                                           " start node and meet the next node only to the transcription error",
+                                           "use `transcription: {scheme: linear_acceleration}` or more intervals"},
+                    quiet);
     if (s.write_plot) {
       // τ/τ_max per joint (τ_min side for negative torques), the ratio the limits bound.
       Table ratio;
@@ -475,7 +486,7 @@ ProblemKind optimizeTrajectoryKind() {
         throwNumerical(std::string(name(r.summary.status)) + ": " + r.summary.message);
       if (r.summary.status == Status::Acceptable && !quiet)
         std::fprintf(stderr, "trajkit: warning: %s\n", r.summary.message.c_str());
-      writeResult(s, p, r, out);
+      writeResult(s, p, r, out, quiet);
     };
   };
   return kind;

@@ -3,6 +3,7 @@
 #include <memory>
 #include <sstream>
 
+#include "continuity_output.hpp"
 #include "kinds.hpp"
 #include "trajkit/core/error.hpp"
 #include "trajkit/io/floating_base_file.hpp"
@@ -193,7 +194,8 @@ ProblemKind underactuatedSimulateKind() {
       spec = readController(root.at("controller", ""), model, q0, qd0, options.duration);
     }
     const std::string name = fb.name;
-    return [model, name, q0, qd0, options, spec](Output& out) {
+    const bool quiet = context.quiet;
+    return [model, name, q0, qd0, options, spec, quiet](Output& out) {
       const std::shared_ptr<const SpaceController> controller = spec.make();
       const SpaceSimulationResult r = simulate(*model, *controller, q0, qd0, options);
       const SpaceSimulationLog& L = r.log;
@@ -261,6 +263,9 @@ ProblemKind underactuatedSimulateKind() {
         col += b.cols();
       }
       out.addTable("simulation.csv", sim);
+      // RK4 on the state: q (base angle q0 and the joints) and q̇ are continuous; q̈ follows the
+      // control law u, which may step (a switching law, a reference with blends).
+      writeContinuity(out, {L.t, L.q, L.qd, L.qdd}, {ContinuityGuarantee{true, true, false}}, {}, quiet);
       // bodies.csv: every body's pose in the CoM frame, for animation
       Table bodies;
       bodies.header = {"t", "base_x", "base_y", "base_angle", "link1_x", "link1_y", "link1_angle", "link2_x", "link2_y",

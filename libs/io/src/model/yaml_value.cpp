@@ -35,8 +35,9 @@ std::string describe(const YAML::Node& n) {
   }
 }
 
-/// Refuses nesting deeper than kMaxNestingDepth and more than kMaxYamlValues values (aliases
-/// counted where they are used), before any accessor recurses into the tree.
+/// Refuses nesting deeper than kMaxNestingDepth, more than kMaxYamlValues values (aliases
+/// counted where they are used) and map keys that are not scalars, before any accessor recurses
+/// into the tree.
 void checkShape(const YAML::Node& n, int depth, long& count, const std::string& file) {
   if (++count > limits::kMaxYamlValues)
     throwBadInput("too many YAML values (more than " + std::to_string(limits::kMaxYamlValues) +
@@ -49,6 +50,11 @@ void checkShape(const YAML::Node& n, int depth, long& count, const std::string& 
     for (const YAML::Node& c : n) checkShape(c, depth + 1, count, file);
   else if (n.IsMap())
     for (const auto& kv : n) {
+      // A complex key (`? [a, b]: 1`, `{a: 1}: 2`) is valid YAML but names no trajkit key;
+      // refused here once, so that every key of a map is a string (found by fuzz_robot).
+      if (kv.first.IsSequence() || kv.first.IsMap())
+        throwBadInput("expected a key name, got " + describe(kv.first) + " as a map key",
+                      {file, kv.first.Mark().line + 1, kv.first.Mark().column + 1, ""});
       checkShape(kv.first, depth + 1, count, file);
       checkShape(kv.second, depth + 1, count, file);
     }

@@ -1,10 +1,12 @@
-// trajkit dynamics vs Orocos KDL on the puma560, in one program (issue 3):
+// trajkit dynamics vs Orocos KDL on the puma560, in one program (issues 3, 15):
 //   inverse dynamics  rnea              vs KDL::ChainIdSolver_RNE::CartToJnt
 //   inertia matrix    crba              vs KDL::ChainDynParam::JntToMass
 //   forward dynamics  forwardDynamics   vs KDL::ChainFdSolver_RNE::CartToJnt
 // Both models are built from the same parameter table (standard DH, COM inertias); the
 // comparison switches off armature and friction, which KDL's solvers do not model the same
 // way. Before timing, main() checks that both give the same τ, H and q̈ to 1e-9.
+// trajkit only: the actuator model, Coriolis matrix, regressor, the general joint form, and ∂τ by
+// ceres::Jet (18 directions) against rneaDerivatives (analytic).
 // Run: bench_dynamics --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
@@ -19,6 +21,7 @@
 
 #include "trajkit/dynamics/dynamics.hpp"
 #include "trajkit/dynamics/jet.hpp"
+#include "trajkit/model/joint_form.hpp"
 
 namespace {
 
@@ -71,7 +74,7 @@ KDL::Chain kdlPuma() {
   return chain;
 }
 
-const DynamicsOptions kCompare{true, false, false};  // gravity on, no armature, no friction
+const DynamicsOptions kCompare{true, Armature::none, false};  // gravity on, no armature, no friction
 
 struct State {
   VecX q, qd, qdd, tau;
@@ -163,7 +166,7 @@ void BM_kdl_forward(benchmark::State& st) {
     benchmark::DoNotOptimize(qdd.data.data());
   }
 }
-// ---- trajkit only: full actuator model, Coriolis matrix, regressor, Jet derivatives ----
+// ---- trajkit only: full actuator model, Coriolis matrix, regressor, Jet and analytic derivatives ----
 void BM_trajkit_rnea_actuators(benchmark::State& st) {
   State s = makeState(1);
   DynamicsWorkspace ws(robot());
@@ -191,7 +194,31 @@ void BM_trajkit_regressor(benchmark::State& st) {
     benchmark::DoNotOptimize(Y.data());
   }
 }
-void BM_trajkit_rnea_jet18(benchmark::State& st) {
+// the same puma in the general joint form (origin + axis, as URDF): no DH shortcuts
+const Robot& generalRobot() {
+  static const Robot r = toGeneralJoints(trajkitPuma());
+  return r;
+}
+void BM_trajkit_rnea_general(benchmark::State& st) {
+  State s = makeState(1);
+  DynamicsWorkspace ws(generalRobot());
+  VecX tau(6);
+  for (auto _ : st) {
+    rnea(generalRobot(), s.q, s.qd, s.qdd, ws, tau, kCompare);
+    benchmark::DoNotOptimize(tau.data());
+  }
+}
+void BM_trajkit_crba_general(benchmark::State& st) {
+  State s = makeState(2);
+  DynamicsWorkspace ws(generalRobot());
+  MatX H(6, 6);
+  for (auto _ : st) {
+    crba(generalRobot(), s.q, ws, H, kCompare);
+    benchmark::DoNotOptimize(H.data());
+  }
+}
+// ∂τ/∂(q, q̇, q̈), 6 × 18: by ceres::Jet (18 directions through rnea) and analytically
+void jet18(benchmark::State& st, const DynamicsOptions& options) {
   State s = makeState(6);
   VecXT<Jet18> q(6), qd(6), qdd(6), tau(6);
   for (int i = 0; i < 6; ++i) {
@@ -201,10 +228,24 @@ void BM_trajkit_rnea_jet18(benchmark::State& st) {
   }
   DynamicsWorkspaceT<Jet18> ws(robot());
   for (auto _ : st) {
-    rnea(robot(), q, qd, qdd, ws, tau, kCompare);
+    rnea(robot(), q, qd, qdd, ws, tau, options);
     benchmark::DoNotOptimize(tau.data());
   }
 }
+void analytic(benchmark::State& st, const DynamicsOptions& options) {
+  State s = makeState(6);
+  RneaDerivativesWorkspace ws(robot());
+  MatX dq(6, 6), dqd(6, 6), dqdd(6, 6);
+  for (auto _ : st) {
+    rneaDerivatives(robot(), s.q, s.qd, s.qdd, ws, dq, dqd, dqdd, options);
+    benchmark::DoNotOptimize(dq.data());
+  }
+}
+void BM_trajkit_rnea_jet18(benchmark::State& st) { jet18(st, kCompare); }
+void BM_trajkit_rnea_derivatives(benchmark::State& st) { analytic(st, kCompare); }
+// with the full actuator model (rotor couplings, friction): what the optimiser differentiates
+void BM_trajkit_rnea_jet18_actuators(benchmark::State& st) { jet18(st, DynamicsOptions{}); }
+void BM_trajkit_rnea_derivatives_actuators(benchmark::State& st) { analytic(st, DynamicsOptions{}); }
 
 BENCHMARK(BM_trajkit_rnea);
 BENCHMARK(BM_kdl_rnea);
@@ -216,6 +257,11 @@ BENCHMARK(BM_trajkit_rnea_actuators);
 BENCHMARK(BM_trajkit_coriolis);
 BENCHMARK(BM_trajkit_regressor);
 BENCHMARK(BM_trajkit_rnea_jet18);
+BENCHMARK(BM_trajkit_rnea_general);
+BENCHMARK(BM_trajkit_crba_general);
+BENCHMARK(BM_trajkit_rnea_derivatives);
+BENCHMARK(BM_trajkit_rnea_jet18_actuators);
+BENCHMARK(BM_trajkit_rnea_derivatives_actuators);
 
 /// Same numbers from both libraries before any timing.
 bool crossCheck() {

@@ -80,8 +80,8 @@ struct PumaCase {
   ToppProblem problem(bool p2, int K, ToppScheme scheme) const {
     ToppProblem p;
     p.robot = &robot;
-    p.dynamics = {true, true, false};
-    p.armature_diagonal = true;  // the model of the R-M1 references
+    p.dynamics = {true, Armature::full, false};
+    p.dynamics.armature = Armature::reflected;  // the model of the R-M1 references
     p.path = p2 ? spline.get() : line.get();
     p.limits = limits;
     p.grid = uniformGrid(*p.path, K - 1);

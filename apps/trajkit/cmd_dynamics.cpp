@@ -16,8 +16,13 @@ struct DynamicsArgs {
   std::string robot, q, qd, qdd, tau;
   bool deg = false, json = false;
   bool no_gravity = false, no_friction = false, no_armature = false;
+  std::string armature = "full";
 
-  DynamicsOptions terms() const { return {!no_gravity, !no_armature, !no_friction}; }
+  DynamicsOptions terms() const {
+    Armature a = Armature::full;
+    parseArmature(armature, a);  // validated by CLI11's IsMember below
+    return {!no_gravity, no_armature ? Armature::none : a, !no_friction};
+  }
 };
 
 void addRobotAndQ(CLI::App* cmd, DynamicsArgs& a) {
@@ -32,7 +37,11 @@ void addTermFlags(CLI::App* cmd, DynamicsArgs& a, bool armature_only = false) {
     cmd->add_flag("--no-gravity", a.no_gravity, "leave out gravity");
     cmd->add_flag("--no-friction", a.no_friction, "leave out viscous and Coulomb friction");
   }
-  cmd->add_flag("--no-armature", a.no_armature, "leave out the reflected rotor inertia G²Jm");
+  CLI::Option* model = cmd->add_option("--armature", a.armature,
+                                       "rotor model: full (G²Jm and the rotor's gyroscopic couplings, default), "
+                                       "reflected (G²Jm on the diagonal only) or none")
+                           ->check(CLI::IsMember({"full", "reflected", "none"}));
+  cmd->add_flag("--no-armature", a.no_armature, "leave out the rotor terms (synonym of --armature none)")->excludes(model);
 }
 
 VecX jointValues(const Robot& robot, const std::string& text, const std::string& option, bool deg) {
@@ -70,7 +79,7 @@ void addDynamicsCommands(CLI::App& app) {
   });
 
   auto inertia = std::make_shared<DynamicsArgs>();
-  cmd = app.add_subcommand("inertia", "Joint-space inertia matrix M(q) (armature G²Jm included unless --no-armature)");
+  cmd = app.add_subcommand("inertia", "Joint-space inertia matrix M(q) (armature G²Jm included unless --armature none)");
   addRobotAndQ(cmd, *inertia);
   addTermFlags(cmd, *inertia, true);
   cmd->callback([inertia] {

@@ -4,4 +4,4 @@ kind: dynamics.inverse
 name: puma560_inverse_rigid
 robot: puma560
 trajectory: {csv: ../../data/trajectories/puma560_quintic.csv}
-terms: {armature: false, friction: false}
+terms: {armature: none, friction: false}

@@ -3,7 +3,7 @@
 # the same model difference as puma560_min_time).
 kind: optimize.trajectory
 robot: puma560
-model: {gravity: true, armature: true, friction: none}
+model: {gravity: true, armature: full, friction: none}
 limits:
   q_min: null
   q_max: null

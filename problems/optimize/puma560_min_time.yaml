@@ -4,7 +4,7 @@
 # the spec's prototype gives 0.7995960 s — 6e-5 apart (trajkit's Puma includes the rotors' gyroscopic terms).
 kind: optimize.trajectory
 robot: puma560
-model: {gravity: true, armature: true, friction: none}
+model: {gravity: true, armature: full, friction: none}
 limits:
   q_min: null                          # the reference move leaves the manufacturer's joint-3 range
   q_max: null

@@ -4,7 +4,7 @@
 kind: optimize.path_timing
 name: puma560_topp_spline
 robot: puma560
-model: {gravity: true, armature: diagonal, friction: none}
+model: {gravity: true, armature: reflected, friction: none}
 path:
   type: spline
   bc: natural

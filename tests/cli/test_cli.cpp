@@ -126,6 +126,23 @@ TEST(Cli, DynamicsTermSwitches) {
   const nlohmann::json with = jsonOf(runTrajkit("inertia puma560 --q 0,-0.5,1,0,0.3,0 --json"));
   const nlohmann::json without = jsonOf(runTrajkit("inertia puma560 --q 0,-0.5,1,0,0.3,0 --no-armature --json"));
   EXPECT_NEAR(with["M"][1][1].get<double>() - without["M"][1][1].get<double>(), 107.815 * 107.815 * 200e-6, 1e-9);
+  // --armature: none = --no-armature; reflected has the same diagonal as full but none of the
+  // rotor couplings off the diagonal (spec/20 (3.131)).
+  const nlohmann::json none = jsonOf(runTrajkit("inertia puma560 --q 0,-0.5,1,0,0.3,0 --armature none --json"));
+  const nlohmann::json refl = jsonOf(runTrajkit("inertia puma560 --q 0,-0.5,1,0,0.3,0 --armature reflected --json"));
+  double coupling = 0;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) {
+      EXPECT_EQ(none["M"][i][j].get<double>(), without["M"][i][j].get<double>());
+      if (i == j) {
+        EXPECT_NEAR(refl["M"][i][i].get<double>(), with["M"][i][i].get<double>(), 1e-12);
+      } else {
+        EXPECT_NEAR(refl["M"][i][j].get<double>(), without["M"][i][j].get<double>(), 1e-12);
+        coupling = std::max(coupling, std::abs(with["M"][i][j].get<double>() - refl["M"][i][j].get<double>()));
+      }
+    }
+  EXPECT_GT(coupling, 1e-3);  // the full model's rotor couplings are there
+  EXPECT_NE(runTrajkit("inertia puma560 --q 0,0,0,0,0,0 --armature half").exit_code, 0);
 }
 
 TEST(Cli, JointRatesReproduceTheJacobianRates) {

@@ -1,5 +1,6 @@
 trajkit_add_test(test_dynamics
   SOURCES test_reference.cpp test_consistency.cpp test_regressor.cpp test_jet.cpp test_bad_input.cpp test_friction.cpp
+          test_rnea_derivatives.cpp
   LIBS trajkit::dynamics
   LABELS dynamics)
 # Separate binary: it interposes malloc to prove the workspace overloads do not allocate.

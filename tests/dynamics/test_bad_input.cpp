@@ -61,7 +61,7 @@ TEST(Numerical, SingularInertiaMatrix) {
   Robot r = randomChain(4000, 3, {true, false, false});
   for (LinkInertia& L : r.links) L = LinkInertia{};
   const VecX z = VecX::Zero(3);
-  expectKind([&] { forwardDynamics(r, z, z, z, DynamicsOptions{true, false, false}); }, ErrorKind::Numerical,
+  expectKind([&] { forwardDynamics(r, z, z, z, DynamicsOptions{true, Armature::none, false}); }, ErrorKind::Numerical,
              "not positive definite");
 }
 

@@ -5,8 +5,9 @@
 namespace trajkit::test {
 namespace {
 
-const DynamicsOptions kAllOptions[] = {{true, true, true}, {true, false, false}, {false, true, false},
-                                       {false, false, true}};
+const DynamicsOptions kAllOptions[] = {{true, Armature::full, true},      {true, Armature::none, false},
+                                       {false, Armature::full, false},    {false, Armature::none, true},
+                                       {true, Armature::reflected, true}, {false, Armature::reflected, false}};
 
 MatX finiteDifferenceH(const Robot& r, const VecX& q, const VecX& dir, const DynamicsOptions& o, double h = 1e-6) {
   return (crba(r, VecX(q + h * dir), o) - crba(r, VecX(q - h * dir), o)) / (2 * h);
@@ -35,7 +36,7 @@ TEST(Consistency, RecursiveDirectNewtonEulerCrbaAgree) {
       ++cases;
     }
   }
-  EXPECT_EQ(cases, 28 * 4);
+  EXPECT_EQ(cases, 28 * static_cast<int>(std::size(kAllOptions)));
 }
 
 TEST(Consistency, XTypeJointsAgree) {
@@ -91,7 +92,7 @@ TEST(InertiaMatrix, SymmetricPositiveDefinite) {
     const int n = 1 + static_cast<int>(seed % 7);
     const Robot r = randomChain(seed, n);
     std::mt19937 rng(seed);
-    for (bool armature : {false, true}) {
+    for (Armature armature : {Armature::none, Armature::reflected, Armature::full}) {
       const MatX H = crba(r, randomVector(rng, n, kPi), DynamicsOptions{true, armature, true});
       EXPECT_TRUE(near(H, MatX(H.transpose()), 1e-15));
       EXPECT_EQ(Eigen::LLT<MatX>(H).info(), Eigen::Success);
@@ -107,7 +108,7 @@ TEST(Christoffel, EqualFiniteDifferencesOfH) {
     const Robot r = randomChain(seed, n);
     std::mt19937 rng(seed);
     const VecX q = randomVector(rng, n, kPi);
-    for (bool armature : {false, true}) {
+    for (Armature armature : {Armature::none, Armature::reflected, Armature::full}) {
       const DynamicsOptions o{true, armature, false};
       const DirectModel dir = directLagrange(r, q, VecX::Zero(n), o);
       std::vector<MatX> dH(n);
@@ -129,7 +130,7 @@ TEST(Coriolis, MatchesChristoffelAndSkewProperty) {
     const Robot r = randomChain(seed, n);
     std::mt19937 rng(seed);
     const VecX q = randomVector(rng, n, kPi), qd = randomVector(rng, n, 2), z = randomVector(rng, n);
-    for (bool armature : {false, true}) {
+    for (Armature armature : {Armature::none, Armature::reflected, Armature::full}) {
       const DynamicsOptions o{true, armature, true};
       const MatX C = computeCoriolisMatrix(r, q, qd, o);
       const DirectModel dir = directLagrange(r, q, qd, o);
@@ -168,7 +169,7 @@ TEST(Properties, StaticCaseAndQuadraticVelocityTerms) {
   const VecX q = randomVector(rng, n, kPi), qd = randomVector(rng, n, 2), qdd = randomVector(rng, n, 2);
   const VecX z = VecX::Zero(n);
   EXPECT_TRUE(near(rnea(r, q, z, z), computeGravity(r, q), 1e-14));
-  const DynamicsOptions noGravity{false, true, false};
+  const DynamicsOptions noGravity{false, Armature::full, false};
   EXPECT_TRUE(near(rnea(r, q, z, qdd, noGravity), VecX(crba(r, q, noGravity) * qdd), 1e-12));
   EXPECT_TRUE(near(nonLinearEffects(r, q, z, noGravity), z, 1e-15));
   const VecX h1 = nonLinearEffects(r, q, qd, noGravity), h3 = nonLinearEffects(r, q, VecX(3 * qd), noGravity);
@@ -181,7 +182,7 @@ TEST(Energy, KineticEnergyIsHalfQdHQd) {
     const Robot r = randomChain(seed, n, {true, true, true});
     std::mt19937 rng(seed);
     const VecX q = randomVector(rng, n, kPi), qd = randomVector(rng, n, 2);
-    for (bool armature : {false, true}) {
+    for (Armature armature : {Armature::none, Armature::reflected, Armature::full}) {
       const DynamicsOptions o{true, armature, true};
       EXPECT_NEAR(kineticEnergy(r, q, qd, o), 0.5 * qd.dot(crba(r, q, o) * qd),
                   1e-12 * (1 + kineticEnergy(r, q, qd, o)));
@@ -196,7 +197,7 @@ TEST(Energy, PowerBalance) {
     const Robot r = randomChain(seed, n);
     std::mt19937 rng(seed);
     const VecX q0 = randomVector(rng, n, kPi), v = randomVector(rng, n, 2), a = randomVector(rng, n, 2);
-    for (bool armature : {false, true}) {
+    for (Armature armature : {Armature::none, Armature::reflected, Armature::full}) {
       const DynamicsOptions o{true, armature, false};
       auto E = [&](double t) {
         const VecX q = q0 + v * t + 0.5 * a * t * t, qd = v + a * t;
@@ -212,7 +213,7 @@ TEST(Energy, ConservedByForwardDynamicsRK4) {
   // §13 D.17: τ = 0, no friction, RK4 dt = 1e-3 over 2 s, 4R chain, with and without rotors.
   Robot r = randomChain(900, 4, {false, false, true});
   std::mt19937 rng(900);
-  for (bool armature : {false, true}) {
+  for (Armature armature : {Armature::none, Armature::reflected, Armature::full}) {
     const DynamicsOptions o{true, armature, false};
     VecX q = randomVector(rng, 4, 1), qd = randomVector(rng, 4, 1);
     const VecX tau = VecX::Zero(4);
@@ -254,6 +255,34 @@ TEST(ForwardDynamics, InvertsInverseDynamics) {
   }
 }
 
+TEST(Rotors, ReflectedModelIsTheDiagonalOfTheFullOne) {
+  // spec/90 §1.2: reflected = the rigid body + diag(ν²K_R) q̈, by hand, in rnea, crba, the
+  // energy and forward dynamics; full − reflected = H^R (3.131) off its diagonal + h^R (3.132a).
+  for (unsigned seed = 1200; seed < 1208; ++seed) {
+    const int n = 2 + static_cast<int>(seed % 6);
+    const Robot r = randomChain(seed, n, {true, seed % 2 == 0, true, seed % 3 == 0});
+    std::mt19937 rng(seed);
+    const VecX q = randomVector(rng, n, kPi), qd = randomVector(rng, n, 2), qdd = randomVector(rng, n, 2);
+    const auto rotors = rotorsFromRobot(r);
+    VecX diag(n);
+    for (int i = 0; i < n; ++i) diag[i] = rotors[i].nu * rotors[i].nu * rotors[i].K_R;
+    const DynamicsOptions none{true, Armature::none, true}, refl{true, Armature::reflected, true},
+        full{true, Armature::full, true};
+    EXPECT_TRUE(near(MatX(crba(r, q, refl) - crba(r, q, none)), MatX(diag.asDiagonal()), 1e-13));
+    EXPECT_TRUE(near(VecX(rnea(r, q, qd, qdd, refl) - rnea(r, q, qd, qdd, none)), VecX(diag.cwiseProduct(qdd)), 1e-12));
+    EXPECT_TRUE(near(nonLinearEffects(r, q, qd, refl), nonLinearEffects(r, q, qd, none), 1e-13));
+    EXPECT_NEAR(kineticEnergy(r, q, qd, refl) - kineticEnergy(r, q, qd, none), 0.5 * qd.dot(diag.cwiseProduct(qd)), 1e-12);
+    MatX HRoff = rotorInertiaMatrix(r, rotors, q);
+    HRoff.diagonal().setZero();
+    EXPECT_TRUE(near(MatX(crba(r, q, full) - crba(r, q, refl)), HRoff, 1e-12));
+    EXPECT_TRUE(near(VecX(rnea(r, q, qd, qdd, full) - rnea(r, q, qd, qdd, refl)),
+                     VecX(HRoff * qdd + rotorBias(r, rotors, q, qd)), 1e-11));
+    // forward dynamics inverts the reflected inverse dynamics
+    const VecX tau = rnea(r, q, qd, qdd, refl);
+    EXPECT_TRUE(near(forwardDynamics(r, q, qd, tau, refl), qdd, 1e-9));
+  }
+}
+
 TEST(Rotors, GeneralFormulasMatchNewtonEulerAndCrba) {
   // §13 E.22: H^R (3.131) = crba(armature) − crba(no armature); h^R (3.132a) = Σ D^R q̇ q̇ (3.133)
   // = the rnea difference at q̈ = 0; H^R_ii = ν²K_R; q̇ᵀh^R = ½ q̇ᵀ Ḣ^R q̇; D^R = Christoffel of H^R.
@@ -264,7 +293,7 @@ TEST(Rotors, GeneralFormulasMatchNewtonEulerAndCrba) {
     const VecX q = randomVector(rng, n, kPi), qd = randomVector(rng, n, 2), qdd = randomVector(rng, n, 2);
     const auto rotors = rotorsFromRobot(r);
     const MatX HR = rotorInertiaMatrix(r, rotors, q);
-    const DynamicsOptions with{false, true, false}, without{false, false, false};
+    const DynamicsOptions with{false, Armature::full, false}, without{false, Armature::none, false};
     EXPECT_TRUE(near(MatX(crba(r, q, with) - crba(r, q, without)), HR, 1e-12));
     const VecX hR = rotorBias(r, rotors, q, qd);
     EXPECT_TRUE(near(VecX(rnea(r, q, qd, qdd, with) - rnea(r, q, qd, qdd, without)), VecX(HR * qdd + hR), 1e-11));
@@ -315,9 +344,9 @@ TEST(Rotors, DirectDriveRotorMergedIntoEitherLink) {
     rotorInLink.inertia = Rx.transpose() * rotorInPrev.inertia * Rx;
     B.links[s] = combine(B.links[s], rotorInLink);
     const VecX q = randomVector(rng, n, kPi), qd = randomVector(rng, n, 2), qdd = randomVector(rng, n, 2);
-    EXPECT_TRUE(near(rnea(A, q, qd, qdd, {true, true, false}), rnea(B, q, qd, qdd, {true, false, false}), 1e-11));
-    EXPECT_TRUE(near(crba(A, q, {true, true, false}), crba(B, q, {true, false, false}), 1e-11));
-    EXPECT_NEAR(kineticEnergy(A, q, qd, {true, true, false}), kineticEnergy(B, q, qd, {true, false, false}), 1e-11);
+    EXPECT_TRUE(near(rnea(A, q, qd, qdd, {true, Armature::full, false}), rnea(B, q, qd, qdd, {true, Armature::none, false}), 1e-11));
+    EXPECT_TRUE(near(crba(A, q, {true, Armature::full, false}), crba(B, q, {true, Armature::none, false}), 1e-11));
+    EXPECT_NEAR(kineticEnergy(A, q, qd, {true, Armature::full, false}), kineticEnergy(B, q, qd, {true, Armature::none, false}), 1e-11);
   }
 }
 
@@ -332,7 +361,7 @@ TEST(Friction, LinkSideViscousAndCoulomb) {
   }
   std::mt19937 rng(1300);
   const VecX q = randomVector(rng, 3, kPi), qdd = randomVector(rng, 3);
-  EXPECT_TRUE(near(VecX(rnea(r, q, qd, qdd, {true, true, true}) - rnea(r, q, qd, qdd, {true, true, false})), f, 1e-13));
+  EXPECT_TRUE(near(VecX(rnea(r, q, qd, qdd, {true, Armature::full, true}) - rnea(r, q, qd, qdd, {true, Armature::full, false})), f, 1e-13));
 }
 
 }  // namespace trajkit::test

@@ -172,7 +172,7 @@ TEST(RegularisedFriction, JetDerivativesOfInverseDynamicsEqualFiniteDifferencesI
   qd[2] = 0;  // and one exactly at rest
   Robot sym = r;  // at q̇ = 0 the derivative is two-sided only for symmetric friction
   sym.actuators[2].Tc_neg = -sym.actuators[2].Tc_pos;
-  const DynamicsOptions o{true, true, true};
+  const DynamicsOptions o{true, Armature::full, true};
   const VecXT<Jet18> tau = rnea(sym, seed18(q, 0), seed18(qd, 6), seed18(qdd, 12), o);
   const double h = 1e-7;
   for (int k = 0; k < 18; ++k) {

@@ -59,7 +59,7 @@ TEST(GeneralJoints, KinematicsEqualDH) {
 
 TEST(GeneralJoints, DynamicsEqualDH) {
   std::mt19937 rng(4300);
-  const DynamicsOptions all{true, true, true};
+  const DynamicsOptions all{true, Armature::full, true};
   for (const Robot& r : dhRobots()) {
     const Robot g = toGeneralJoints(r);
     const int n = r.dof();
@@ -84,7 +84,7 @@ TEST(GeneralJoints, DynamicsEqualDH) {
 
 TEST(GeneralJoints, LagrangeFormsEqualDH) {
   std::mt19937 rng(4350);
-  const DynamicsOptions all{true, true, true};
+  const DynamicsOptions all{true, Armature::full, true};
   for (const Robot& r : dhRobots()) {
     const Robot g = toGeneralJoints(r);
     const VecX q = randomVector(rng, r.dof(), kPi), qd = randomVector(rng, r.dof(), 2);
@@ -99,7 +99,7 @@ TEST(GeneralJoints, LagrangeFormsEqualDH) {
 TEST(GeneralJoints, JetDerivativesEqualDH) {
   const Robot r = puma560(), g = toGeneralJoints(r);
   std::mt19937 rng(4400);
-  const DynamicsOptions all{true, true, true};
+  const DynamicsOptions all{true, Armature::full, true};
   const VecX q = randomVector(rng, 6, kPi), qd = randomVector(rng, 6, 2), qdd = randomVector(rng, 6, 3);
   VecXT<Jet18> jq(6), jqd(6), jqdd(6);
   for (int i = 0; i < 6; ++i) {

@@ -26,7 +26,7 @@ TEST(Jet, InverseDynamicsDerivativesEqualFiniteDifferences) {
   const Robot r = puma560();
   std::mt19937 rng(3000);
   const VecX q = randomVector(rng, 6, kPi), qd = randomVector(rng, 6, 2), qdd = randomVector(rng, 6, 3);
-  const DynamicsOptions o{true, true, true};
+  const DynamicsOptions o{true, Armature::full, true};
   const VecXT<Jet18> tau = rnea(r, seed<18>(q, 0), seed<18>(qd, 6), seed<18>(qdd, 12), o);
   const VecX tau0 = rnea(r, q, qd, qdd, o);
   MatX J(6, 18), Jfd(6, 18);

@@ -4,7 +4,7 @@
 namespace trajkit::test {
 namespace {
 
-const DynamicsOptions kNoActuators{true, false, false};
+const DynamicsOptions kNoActuators{true, Armature::none, false};
 
 using Vec2 = Eigen::Vector2d;
 using Mat2 = Eigen::Matrix2d;
@@ -183,7 +183,7 @@ TEST(Puma560, GravityAndInertiaSanity) {
   EXPECT_TRUE(near(H, MatX(H.transpose()), 1e-14));
   EXPECT_EQ(Eigen::LLT<MatX>(H).info(), Eigen::Success);
   // Reflected rotor inertia G²Jm on the diagonal (the dominant actuator term, §8.2).
-  const MatX H0 = crba(r, q, DynamicsOptions{true, false, true});
+  const MatX H0 = crba(r, q, DynamicsOptions{true, Armature::none, true});
   for (int i = 0; i < 6; ++i)
     EXPECT_NEAR(H(i, i) - H0(i, i), r.actuators[i].Jm * r.actuators[i].G * r.actuators[i].G, 1e-12);
 }

@@ -4,7 +4,8 @@
 namespace trajkit::test {
 
 TEST(Regressor, TimesParametersIsInverseDynamics) {
-  const DynamicsOptions opts[] = {{true, true, true}, {true, false, false}, {false, true, true}};
+  const DynamicsOptions opts[] = {{true, Armature::full, true}, {true, Armature::none, false}, {false, Armature::full, true},
+                                  {true, Armature::reflected, true}};
   for (unsigned seed = 2000; seed < 2014; ++seed) {
     const int n = 1 + static_cast<int>(seed % 7);
     const Robot r = randomChain(seed, n, {true, seed % 2 == 0, true});

@@ -37,10 +37,11 @@ TEST(Random, SplitMix64GoldenValues) {  // §7.4
 }
 
 /// Inverse dynamics with the given rotor model: full and none are dynamics::rnea with the
-/// armature term on and off; reflected adds diag(G²Jm) q̈ to the rigid-body torques.
+/// armature term full and none; reflected adds diag(G²Jm) q̈ to the rigid-body torques by hand
+/// (independent of rnea's own reflected model).
 template <class S>
 VecXT<S> inverseDynamics(const Robot& r, MotorInertia a, const VecXT<S>& q, const VecXT<S>& qd, const VecXT<S>& qdd) {
-  VecXT<S> tau = rnea(r, q, qd, qdd, DynamicsOptions{true, a == MotorInertia::full, true});
+  VecXT<S> tau = rnea(r, q, qd, qdd, DynamicsOptions{true, a == MotorInertia::reflected ? Armature::none : a, true});
   if (a == MotorInertia::reflected)
     for (int i = 0; i < r.dof(); ++i) tau[i] += S(r.actuators[i].Jm * r.actuators[i].G * r.actuators[i].G) * qdd[i];
   return tau;
@@ -59,7 +60,7 @@ TEST(Regressor, TimesParametersIsInverseDynamicsForEveryArmatureModel) {
       const VecX q = randomVec(rng, 6, 3), qd = randomVec(rng, 6, 2), qdd = randomVec(rng, 6, 5);
       const VecX tau = inverseDynamics<double>(robot, a, q, qd, qdd);
       const VecX Yp = fullRegressor<double>(m, q, qd, qdd) * p;
-      EXPECT_LT((Yp - tau).norm(), 1e-12 * tau.norm()) << motorInertiaName(a);
+      EXPECT_LT((Yp - tau).norm(), 1e-12 * tau.norm()) << armatureName(a);
     }
   }
 }

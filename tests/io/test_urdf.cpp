@@ -24,7 +24,7 @@ void expectSameMechanism(const Robot& a, const Robot& b, unsigned seed) {
   ASSERT_EQ(a.dof(), b.dof());
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-1, 1);
-  const DynamicsOptions rigid{true, false, false};
+  const DynamicsOptions rigid{true, Armature::none, false};
   for (int k = 0; k < 10; ++k) {
     VecX q(a.dof()), qd(a.dof()), qdd(a.dof());
     for (int i = 0; i < a.dof(); ++i) {
@@ -146,7 +146,7 @@ TEST(Urdf, RobotFileTextRoundTrips) {
   for (const Robot& r : {importUrdf(kHandUrdf), loadRobot("puma560"), loadRobot("stanford")}) {
     const Robot back = parseRobot(robotFileText(r), "written.yaml");
     expectSameMechanism(back, r, 5600);
-    const DynamicsOptions all{true, true, true};
+    const DynamicsOptions all{true, Armature::full, true};
     VecX q = VecX::Constant(r.dof(), 0.3), qd = VecX::Constant(r.dof(), -0.7), qdd = VecX::Constant(r.dof(), 0.2);
     EXPECT_LT(maxDiff(rnea(back, q, qd, qdd, all), rnea(r, q, qd, qdd, all)), 1e-14);
     EXPECT_EQ(back.ik_family, r.ik_family);

@@ -163,8 +163,8 @@ TEST(ToppReachability, CoefficientsMatchInverseDynamics) {
   // T-P5: τ(s) = m a + c b + g equals ID(q, q′ṡ, q′s̈ + q″ṡ²) for (a, b ≥ 0), with the full
   // armature model (rnea's rotor couplings) and with the diagonal G²Jm of the references
   Case c = pumaSpline();
-  for (bool diagonal : {false, true}) {
-    c.problem.armature_diagonal = diagonal;
+  for (Armature armature : {Armature::full, Armature::reflected}) {
+    c.problem.dynamics.armature = armature;
     const ToppProblem p = c.with(20, ToppScheme::Interpolation);
     const PathCoefficients pc = computePathCoefficients(p);
     DynamicsWorkspace ws;
@@ -172,8 +172,10 @@ TEST(ToppReachability, CoefficientsMatchInverseDynamics) {
       for (auto [a, b] : {std::pair{0.7, 1.3}, std::pair{-2.0, 0.4}, std::pair{0.0, 0.0}}) {
         const VecX q = pc.grid.q.col(k), dq = pc.grid.dq.col(k), ddq = pc.grid.ddq.col(k);
         const VecX qd = dq * std::sqrt(b), qdd = dq * a + ddq * b;
-        VecX tau = rnea<double>(*p.robot, q, qd, qdd, DynamicsOptions{true, !diagonal, false});
-        if (diagonal)
+        // reflected, the references' model, by hand: the rigid body plus G²Jm q̈ on each joint
+        const bool reflected = armature == Armature::reflected;
+        VecX tau = rnea<double>(*p.robot, q, qd, qdd, DynamicsOptions{true, reflected ? Armature::none : armature, false});
+        if (reflected)
           for (int i = 0; i < 6; ++i) tau[i] += std::pow(p.robot->actuators[i].G, 2) * p.robot->actuators[i].Jm * qdd[i];
         const VecX lin = pc.grid.m.col(k) * a + pc.grid.c.col(k) * b + pc.grid.g.col(k);
         EXPECT_LT((tau - lin).cwiseAbs().maxCoeff(), 1e-10) << k;

@@ -68,7 +68,7 @@ inline Case pendulumTopp(double tau_max = 10) {
   c.path = std::make_shared<LinePath>(vec({-std::numbers::pi / 2}), vec({std::numbers::pi / 2}));
   c.problem.robot = c.robot.get();
   c.problem.path = c.path.get();
-  c.problem.dynamics = {true, false, false};
+  c.problem.dynamics = {true, Armature::none, false};
   c.problem.limits.tau_max = vec({tau_max});
   return c;
 }
@@ -80,7 +80,7 @@ inline Case refArm2Topp() {
   c.path = std::make_shared<LinePath>(vec({-std::numbers::pi / 2, 0}), vec({0, std::numbers::pi / 2}));
   c.problem.robot = c.robot.get();
   c.problem.path = c.path.get();
-  c.problem.dynamics = {true, false, false};
+  c.problem.dynamics = {true, Armature::none, false};
   c.problem.limits.tau_max = vec({40, 15});
   c.problem.limits.qd_max = vec({3, 3});
   return c;
@@ -102,8 +102,7 @@ inline Case puma(std::shared_ptr<GeometricPath> path) {
   c.path = std::move(path);
   c.problem.robot = c.robot.get();
   c.problem.path = c.path.get();
-  c.problem.dynamics = {true, true, false};
-  c.problem.armature_diagonal = true;
+  c.problem.dynamics = {true, Armature::reflected, false};
   c.problem.limits.tau_max = vec({97.6, 186.4, 89.4, 24.2, 20.1, 21.3});
   c.problem.limits.qd_max = vec({3, 3, 3, 6, 6, 6});
   return c;

@@ -40,7 +40,7 @@ TEST_P(PumaEnergy, UnforcedFrictionlessMotionConservesEnergy) {
   o.log_period = 0.05;
   o.log_energy = true;
   o.dynamics.friction = false;
-  o.dynamics.armature = c.armature;
+  o.dynamics.armature = c.armature ? Armature::full : Armature::none;
   ZeroTorque zero;
   const SimulationResult r = simulate(robot, zero, {simtest::pumaPose(), pumaVelocity()}, o);
   ASSERT_TRUE(r.ok()) << r.briefReport();

@@ -49,7 +49,7 @@ TEST_P(PendulumPeriod, SwingsWithTheEllipticIntegralPeriodAndConstantEnergy) {
   o.control_period = T / 8;
   o.log_period = T / 2;  // rows at 0, T/2, T
   o.log_energy = true;
-  o.dynamics.armature = c.armature_option;
+  o.dynamics.armature = c.armature_option ? Armature::full : Armature::none;
   ZeroTorque zero;
   const double q0 = -kPi / 2 + theta0;
   const SimulationResult r = simulate(robot, zero, {VecX::Constant(1, q0), VecX::Zero(1)}, o);
@@ -82,7 +82,7 @@ TEST_P(PendulumPeriod, EnergyMatchesTheClosedForm) {
   o.control_period = 0.01;
   o.log_period = 0.05;
   o.log_energy = true;
-  o.dynamics.armature = c.armature_option;
+  o.dynamics.armature = c.armature_option ? Armature::full : Armature::none;
   ZeroTorque zero;
   const double q0 = 0.3, qd0 = 2.5;  // swings over the top? E decides; either way a smooth motion
   const SimulationResult r = simulate(robot, zero, {VecX::Constant(1, q0), VecX::Constant(1, qd0)}, o);

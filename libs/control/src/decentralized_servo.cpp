@@ -31,7 +31,7 @@ ServoDesign designServo(const DcMotorParams& p, double Dbar, double f0struct, do
 
 VecX meanInertiaDiagonal(const Robot& model, const MatX& q) {
   DynamicsOptions rigid;
-  rigid.armature = false;
+  rigid.armature = Armature::none;
   VecX sum = VecX::Zero(model.dof());
   for (Eigen::Index k = 0; k < q.rows(); ++k) sum += crba<double>(model, VecX(q.row(k).transpose()), rigid).diagonal();
   return sum / static_cast<double>(std::max<Eigen::Index>(1, q.rows()));

@@ -61,6 +61,13 @@ MatX rotorInertiaFromGamma(const std::vector<RotorParameters>& rotors, const std
   return HR;
 }
 
+/// The diagonal part of H^R (3.131), diag(ν² K_R): the `reflected` armature model.
+MatX reflectedRotorInertia(const Robot& robot) {
+  VecX d(robot.dof());
+  for (int i = 0; i < robot.dof(); ++i) d[i] = robot.actuators[i].Jm * robot.actuators[i].G * robot.actuators[i].G;
+  return d.asDiagonal();
+}
+
 /// D^R (3.133) from Γ.
 std::vector<MatX> rotorChristoffelFromGamma(const std::vector<RotorParameters>& rotors,
                                             const std::vector<Mat3X>& Gamma, int n) {
@@ -236,10 +243,12 @@ JointSpaceModel recursiveLagrange(const Robot& robot, const VecX& q, const VecX&
       out.hP[i] = Grow[i].head<3>().dot(r) + Grow[i](3) * M;                        // (3.50)
     }
   }
-  if (opt.armature) {
+  if (hasRotorCouplings(opt)) {
     const std::vector<RotorParameters> rotors = rotorsFromRobot(robot);
     out.H += rotorInertiaFromGamma(rotors, k.Gamma, n);
     out.hK += rotorBias(robot, rotors, q, qd);
+  } else if (hasArmature(opt)) {
+    out.H += reflectedRotorInertia(robot);
   }
   out.friction = frictionVector(robot, qd, opt);
   out.h = out.hK + out.hP + out.friction;
@@ -298,11 +307,13 @@ DirectModel directLagrange(const Robot& robot, const VecX& q, const VecX& qd, co
         out.hP[i] += m * (-(A0[s].transpose() * g0)).dot(ti.cross(L.com) + di);
     }
   }
-  if (opt.armature) {
+  if (hasRotorCouplings(opt)) {
     const std::vector<RotorParameters> rotors = rotorsFromRobot(robot);
     out.H += rotorInertiaFromGamma(rotors, T, n);
     const std::vector<MatX> DR = rotorChristoffelFromGamma(rotors, T, n);
     for (int i = 0; i < n; ++i) out.christoffel[i] += DR[i];
+  } else if (hasArmature(opt)) {
+    out.H += reflectedRotorInertia(robot);
   }
   out.hK = VecX::Zero(n);
   for (int i = 0; i < n; ++i) out.hK[i] = qd.dot(out.christoffel[i] * qd);  // (3.57)

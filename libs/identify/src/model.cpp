@@ -31,15 +31,6 @@ S sigmaOf(const Model& model, int j, const S& v) {
 
 }  // namespace
 
-const char* motorInertiaName(MotorInertia m) {
-  switch (m) {
-    case MotorInertia::none: return "none";
-    case MotorInertia::reflected: return "reflected";
-    case MotorInertia::full: return "full";
-  }
-  return "reflected";
-}
-
 const char* coulombShapeName(CoulombShape c) {
   switch (c) {
     case CoulombShape::none: return "none";
@@ -112,7 +103,7 @@ MatXT<S> fullRegressor(const Model& model, const VecXT<S>& q, const VecXT<S>& qd
   // Link and rotor columns from the Newton–Euler regressor (spec/20 (3.32), (3.124)–(3.128));
   // friction is built here in the spec/90 form.
   const bool full = model.options.motorInertia == MotorInertia::full;
-  const DynamicsOptions opt{true, full, false};
+  const DynamicsOptions opt{true, model.options.motorInertia, false};
   const MatXT<S> D = regressor(model.robot, q, qd, qdd, opt);
   MatXT<S> Y = MatXT<S>::Zero(n, model.P);
   for (int s = 0; s < n; ++s)

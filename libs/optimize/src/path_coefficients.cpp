@@ -18,17 +18,11 @@ struct Evaluator {
   DynamicsWorkspace ws;
   DynamicsOptions id;  // the problem's gravity/armature, friction off (Coulomb added by hand)
   VecX q, dq, ddq, zero, tau0, tau1;
-  VecX armature;  ///< diagonal G²Jm (armature_diagonal), else empty
 
   explicit Evaluator(const ToppProblem& problem) : p(problem), torque(problem.limits.hasTorque()) {
     const int n = p.path->dof();
     id = p.dynamics;
     id.friction = false;
-    if (id.armature && p.armature_diagonal) {  // G²Jm added by hand below
-      id.armature = false;
-      armature.resize(n);
-      for (int i = 0; i < n; ++i) armature[i] = p.robot->actuators[i].G * p.robot->actuators[i].G * p.robot->actuators[i].Jm;
-    }
     zero = VecX::Zero(n);
     if (torque) ws.resize(n);
   }
@@ -62,10 +56,6 @@ struct Evaluator {
     pc.m.col(j) = tau1 - tau0;
     rnea<double>(robot, q, dq, ddq, ws, tau1, id);
     pc.c.col(j) = tau1 - tau0;
-    if (armature.size()) {
-      pc.m.col(j) += armature.cwiseProduct(dq);
-      pc.c.col(j) += armature.cwiseProduct(ddq);
-    }
     if (p.dynamics.friction)  // exact Coulomb term |G|·Tc(sign q′), valid because ṡ > 0
       for (int i = 0; i < robot.dof(); ++i) {
         const Actuator& a = robot.actuators[i];

@@ -107,15 +107,7 @@ void validate(const ToppProblem& p) {
 }
 
 void toppInverseDynamics(const ToppProblem& p, const VecX& q, const VecX& qd, const VecX& qdd, DynamicsWorkspace& ws, VecX& tau) {
-  DynamicsOptions o = p.dynamics;
-  const bool diagonal = o.armature && p.armature_diagonal;
-  if (diagonal) o.armature = false;
-  rnea<double>(*p.robot, q, qd, qdd, ws, tau, o);
-  if (diagonal)
-    for (int i = 0; i < p.robot->dof(); ++i) {
-      const Actuator& a = p.robot->actuators[i];
-      tau[i] += a.G * a.G * a.Jm * qdd[i];
-    }
+  rnea<double>(*p.robot, q, qd, qdd, ws, tau, p.dynamics);
 }
 
 }  // namespace trajkit::optimize

@@ -7,6 +7,6 @@ robot:
   joints:
     - dh: {theta: 0, d: 0, a: 1, alpha: 0}
       link: {mass: 1, com: [-0.5, 0, 0], inertia: [0, 0.0833333333333333333, 0.0833333333333333333]}
-model: {gravity: true, armature: false, friction: none}
+model: {gravity: true, armature: none, friction: none}
 path: {type: line, from: {deg: [-90]}, to: {deg: [90]}}
 limits: {tau_max: [4.0]}

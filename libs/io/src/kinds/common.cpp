@@ -76,18 +76,24 @@ Table jointTrajectoryTable(const JointSamples& s, const std::vector<std::pair<st
   return t;
 }
 
+Armature readArmature(const Value& v) {
+  Armature a = Armature::full;
+  parseArmature(v.choice({"full", "reflected", "none"}), a);
+  return a;
+}
+
 DynamicsOptions readDynamicsTerms(const std::optional<Value>& v) {
   DynamicsOptions o;
   if (!v) return o;
   v->allowKeys({"gravity", "armature", "friction"});
   if (auto x = v->find("gravity")) o.gravity = x->boolean();
-  if (auto x = v->find("armature")) o.armature = x->boolean();
+  if (auto x = v->find("armature")) o.armature = readArmature(*x);
   if (auto x = v->find("friction")) o.friction = x->boolean();
   return o;
 }
 
 nlohmann::json toJson(const DynamicsOptions& o) {
-  return {{"gravity", o.gravity}, {"armature", o.armature}, {"friction", o.friction}};
+  return {{"gravity", o.gravity}, {"armature", armatureName(o.armature)}, {"friction", o.friction}};
 }
 
 Plot trackingPlot(const std::string& file, const std::string& title, const std::string& table, const std::vector<int>& reference,

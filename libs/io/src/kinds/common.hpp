@@ -27,7 +27,11 @@ JointSamples readJointTrajectory(const Value& v, const ProblemContext& context, 
 /// The table t, q1..qn, qd1..qdn, qdd1..qddn [, extra blocks with their prefixes].
 Table jointTrajectoryTable(const JointSamples& s, const std::vector<std::pair<std::string, MatX>>& extra = {});
 
-/// {gravity: bool, armature: bool, friction: bool}, each default true.
+/// The armature model `full | reflected | none` (DynamicsOptions::armature, options.hpp).
+Armature readArmature(const Value& v);
+
+/// {gravity: bool, armature: full|reflected|none, friction: bool}; gravity and friction default
+/// true, armature full.
 DynamicsOptions readDynamicsTerms(const std::optional<Value>& v);
 nlohmann::json toJson(const DynamicsOptions& o);
 

@@ -136,8 +136,7 @@ ModelOptions readModel(const std::optional<Value>& v, int n, std::string& torque
   if (!v) return o;
   v->allowKeys({"motor_inertia", "friction", "torque_side"});
   if (auto m = v->find("motor_inertia")) {
-    const std::string s = m->choice({"reflected", "full", "none"});
-    o.motorInertia = s == "full" ? MotorInertia::full : s == "none" ? MotorInertia::none : MotorInertia::reflected;
+    o.motorInertia = readArmature(*m);
   }
   if (auto f = v->find("friction")) {
     f->allowKeys({"viscous", "coulomb", "vs", "offset"});
@@ -584,7 +583,7 @@ void solve(const Spec& spec, Output& out) {
   const BaseParameterMap base = computeBaseParameters(model, spec.base);
   timings["base"] = seconds(t0);
   for (const std::string& w : base.warnings) warnings.push_back(w);
-  res["model"] = {{"P", model.P}, {"standard_names", model.names}, {"motor_inertia", motorInertiaName(spec.model.motorInertia)},
+  res["model"] = {{"P", model.P}, {"standard_names", model.names}, {"motor_inertia", armatureName(spec.model.motorInertia)},
                   {"friction", {{"viscous", spec.model.viscous}, {"coulomb", coulombShapeName(spec.model.coulomb)},
                                 {"vs", vec(model.vs)}, {"offset", spec.model.offset}}},
                   {"torque_side", spec.torqueSide}};

@@ -198,21 +198,12 @@ Setup readSetup(const Value& root, const ProblemContext& context) {
   Setup s;
   if (root.has("robot")) s.robot = std::make_shared<const Robot>(context.robot(root));
   ToppProblem& p = s.problem;
-  p.dynamics = {true, true, false};
+  p.dynamics = {true, Armature::full, false};
   if (auto m = root.find("model")) {
     m->allowKeys({"gravity", "armature", "friction"});
     if (!s.robot) m->fail("'model' needs a 'robot'");
     if (auto g = m->find("gravity")) p.dynamics.gravity = g->boolean();
-    if (auto a = m->find("armature")) {
-      if (a->isScalar() && a->string() == "diagonal") {
-        p.dynamics.armature = true;
-        p.armature_diagonal = true;
-      } else if (a->isScalar() && (a->string() == "true" || a->string() == "false")) {
-        p.dynamics.armature = a->boolean();
-      } else {
-        a->fail("expected true, false or diagonal (G²Jm on the diagonal of H only)");
-      }
-    }
+    if (auto a = m->find("armature")) p.dynamics.armature = readArmature(*a);  // full | reflected | none
     if (auto f = m->find("friction")) p.dynamics.friction = f->choice({"none", "coulomb"}) == "coulomb";
   }
   if (s.robot && p.dynamics.friction)
@@ -369,7 +360,7 @@ void solve(const Setup& setup, Output& out, const ProblemContext& context) {
   j["duration"] = r.duration;
   j["method"] = setup.method;
   j["model"] = p.robot ? nlohmann::json{{"gravity", p.dynamics.gravity},
-                                        {"armature", p.armature_diagonal && p.dynamics.armature ? nlohmann::json("diagonal") : nlohmann::json(p.dynamics.armature)},
+                                        {"armature", armatureName(p.dynamics.armature)},
                                         {"friction", p.dynamics.friction ? "coulomb" : "none"}}
                        : nlohmann::json(nullptr);
   j["path"] = setup.path_info;

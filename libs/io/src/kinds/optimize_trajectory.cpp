@@ -103,7 +103,7 @@ Setup parse(const Value& root, const ProblemContext& context) {
   if (auto m = root.find("model")) {
     m->allowKeys({"gravity", "armature", "friction"});
     if (auto x = m->find("gravity")) p.dynamics.gravity = x->boolean();
-    if (auto x = m->find("armature")) p.dynamics.armature = x->boolean();
+    if (auto x = m->find("armature")) p.dynamics.armature = readArmature(*x);
     // none, or both: the robot file's viscous and Coulomb friction (Coulomb regularised by
     // its Tc_velocity); viscous-only / Coulomb-only are not separable in the dynamics yet.
     p.dynamics.friction = m->find("friction") && m->find("friction")->choice({"none", "both"}) == "both";

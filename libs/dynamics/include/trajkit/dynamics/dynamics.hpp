@@ -9,4 +9,5 @@
 #include "trajkit/dynamics/options.hpp"
 #include "trajkit/dynamics/regressor.hpp"
 #include "trajkit/dynamics/rnea.hpp"
+#include "trajkit/dynamics/rnea_derivatives.hpp"
 #include "trajkit/dynamics/workspace.hpp"

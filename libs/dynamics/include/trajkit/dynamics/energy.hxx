@@ -27,10 +27,10 @@ S kineticEnergy(const Robot& robot, const VecXT<S>& q, const VecXT<S>& qd, const
     const Vec3T<S> com = L.com.template cast<S>();
     const Vec3T<S> vc = v + w.cross(com);                                           // (B.25)
     K += S(0.5 * L.mass) * vc.squaredNorm() + S(0.5) * w.dot(L.inertia.template cast<S>() * w);
-    if (options.armature) {
+    if (hasArmature(options)) {
       const Actuator& act = robot.actuators[i];
-      K += S(act.Jm * act.G) * qd[i] * c.axis.template cast<S>().dot(wr) +
-           S(0.5 * act.Jm * act.G * act.G) * qd[i] * qd[i];
+      K += S(0.5 * act.Jm * act.G * act.G) * qd[i] * qd[i];
+      if (hasRotorCouplings(options)) K += S(act.Jm * act.G) * qd[i] * c.axis.template cast<S>().dot(wr);
     }
     wp = w;
     vp = v;

@@ -72,13 +72,16 @@ void regressor(const Robot& robot, const VecXT<S>& q, const VecXT<S>& qd, const 
     const JointConstants& c = ws.joint[i];
     const Actuator& act = robot.actuators[i];
     const int col = base + kActuatorParameterCount * i;
-    if (opt.armature) {  // rotor terms per unit Jm: (3.124)–(3.128)
-      const Vec3T<S> ax = c.axis.template cast<S>();
-      Y(i, col) = S(act.G) * (ax.dot(ws.wd[i]) - S(c.kappa) * qdd[i]) + S(act.G * act.G) * qdd[i];
-      Vec3T<S> m = S(act.G) * (ax * qdd[i] + ws.w[i].cross(ax) * qd[i]);  // moment on link i−1, in K_i
-      for (int j = i - 1; j >= 0; --j) {
-        m = ws.R[j + 1] * m;
-        Y(j, col) += ws.joint[j].t.template cast<S>().dot(m);
+    if (hasArmature(opt)) {  // rotor terms per unit Jm: (3.124)–(3.128)
+      Y(i, col) = S(act.G * act.G) * qdd[i];
+      if (hasRotorCouplings(opt)) {
+        const Vec3T<S> ax = c.axis.template cast<S>();
+        Y(i, col) += S(act.G) * (ax.dot(ws.wd[i]) - S(c.kappa) * qdd[i]);
+        Vec3T<S> m = S(act.G) * (ax * qdd[i] + ws.w[i].cross(ax) * qd[i]);  // moment on link i−1, in K_i
+        for (int j = i - 1; j >= 0; --j) {
+          m = ws.R[j + 1] * m;
+          Y(j, col) += ws.joint[j].t.template cast<S>().dot(m);
+        }
       }
     }
     if (opt.friction) {

@@ -10,19 +10,20 @@
 #include <vector>
 
 #include "trajkit/core/types.hpp"
+#include "trajkit/dynamics/options.hpp"
 #include "trajkit/model/robot.hpp"
 
 namespace trajkit::identify {
 
-/// The armature (rotor) model of the Ia columns (§1.2 `motor_inertia`):
+/// The armature (rotor) model of the Ia columns (§1.2 `motor_inertia`) is the dynamics' own
+/// DynamicsOptions::armature (trajkit/dynamics/options.hpp), so the regressor and the inverse
+/// dynamics always use the same rotor model:
 ///   reflected — Y_A = diag(q̈): G²Jm on the diagonal only (the usual identification model,
 ///               the Robotics Toolbox's and Pinocchio's `armature`);
 ///   full      — the rotor with its gyroscopic couplings to the links before it, per unit
-///               Ia = G²Jm: (H^R_(j) q̈ + h^R_(j))/ν_j² of spec/20 (3.131)/(3.132a), which is the
-///               model of dynamics::rnea with the armature term on;
+///               Ia = G²Jm: (H^R_(j) q̈ + h^R_(j))/ν_j² of spec/20 (3.131)/(3.132a);
 ///   none      — no Ia columns.
-enum class MotorInertia { none, reflected, full };
-const char* motorInertiaName(MotorInertia m);
+using MotorInertia = Armature;
 
 /// Shape σ of the Coulomb term (§1.2).
 enum class CoulombShape { none, sign, tanh };

@@ -31,13 +31,11 @@ struct ToppProblem {
   /// The robot: needed for torque limits (τ = m a + c b + g by inverse dynamics) and for the
   /// torques of the output; may be null for velocity/acceleration-only problems.
   const Robot* robot = nullptr;
-  /// gravity and armature as given; friction = true adds the exact Coulomb torque
-  /// |G|·Tc(sign q′) to g(s) (valid since ṡ > 0); viscous friction is not part of the rows.
-  DynamicsOptions dynamics{true, true, false};
-  /// With dynamics.armature: the rotor inertia as G²Jm on the diagonal of H only (the Robotics
-  /// Toolbox model, used by the R-M1 references of §O7), without the rotor gyroscopic
-  /// couplings of (3.131) that rnea's armature includes.
-  bool armature_diagonal = false;
+  /// gravity and armature as given (Armature::reflected: G²Jm on the diagonal of H only, the
+  /// Robotics Toolbox model of the R-M1 references of §O7); friction = true adds the exact
+  /// Coulomb torque |G|·Tc(sign q′) to g(s) (valid since ṡ > 0); viscous friction is not part
+  /// of the rows.
+  DynamicsOptions dynamics{true, Armature::full, false};
   const GeometricPath* path = nullptr;
   PathLimits limits;
   double sd_start = 0, sd_end = 0;  ///< ṡ at the first and the last gridpoint (1/s)

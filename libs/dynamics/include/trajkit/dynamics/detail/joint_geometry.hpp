@@ -3,6 +3,7 @@
 // split into what depends on q and what does not, argument checks. Not part of the public API.
 #include <cmath>
 #include <string>
+#include <type_traits>
 
 #include <Eigen/Geometry>  // cross products
 
@@ -54,10 +55,9 @@ inline void refreshJointConstants(const Robot& robot, std::vector<JointConstants
   }
 }
 
-/// A_{i−1,i}(q) and p*_i = A_{i−1,i}ᵀ p_{i−1,i} = (a, d·sin α, d·cos α)   (1.120)
+/// localTransform for every joint type but the book's revolute z-type joint.
 template <class S>
-inline void localTransform(const DHJoint& j, const JointConstants& c, const S& q, Mat3T<S>& R,
-                           Vec3T<S>& ps) {
+void localTransformOther(const DHJoint& j, const JointConstants& c, const S& q, Mat3T<S>& R, Vec3T<S>& ps) {
   using std::cos;
   using std::sin;
   if (j.variable == JointVariable::Revolute) {  // A = R0 Rot(u, q), p* = Aᵀ p0   (1.33)
@@ -73,7 +73,6 @@ inline void localTransform(const DHJoint& j, const JointConstants& c, const S& q
   }
   S ct(c.ct), st(c.st), ca(c.ca), sa(c.sa), d(j.d), a(j.a);
   switch (j.variable) {
-    case JointVariable::Theta: ct = cos(q + j.theta); st = sin(q + j.theta); break;
     case JointVariable::D: d = d + q; break;
     case JointVariable::A: a = a + q; break;
     case JointVariable::Alpha: ca = cos(q + j.alpha); sa = sin(q + j.alpha); break;
@@ -81,6 +80,66 @@ inline void localTransform(const DHJoint& j, const JointConstants& c, const S& q
   }
   R << ct, -st * ca, st * sa, st, ct * ca, -ct * sa, S(0), sa, ca;
   ps << a, d * sa, d * ca;
+}
+
+/// A_{i−1,i}(q) and p*_i = A_{i−1,i}ᵀ p_{i−1,i} = (a, d·sin α, d·cos α)   (1.120)
+/// The revolute z-type joint, the common case, inline; the others out of line.
+template <class S>
+inline void localTransform(const DHJoint& j, const JointConstants& c, const S& q, Mat3T<S>& R,
+                           Vec3T<S>& ps) {
+  using std::cos;
+  using std::sin;
+  if (j.variable != JointVariable::Theta) {
+    localTransformOther(j, c, q, R, ps);
+    return;
+  }
+  const S ct = cos(q + j.theta), st = sin(q + j.theta), ca(c.ca), sa(c.sa);
+  R << ct, -st * ca, st * sa, st, ct * ca, -ct * sa, S(0), sa, ca;
+  ps << S(j.a), S(j.d) * sa, S(j.d) * ca;
+}
+
+/// A_{i−1,i}ᵀ v (parent frame to child frame) for the R of localTransform. For the z-type
+/// revolute joint A = Rot(z, θ)·Rot(x, α) is applied as two plane rotations (8 products instead
+/// of 9, and no dependence on the zero entry).   (1.120)
+template <class S>
+inline Vec3T<S> rotateToChild(const DHJoint& j, const JointConstants& c, const Mat3T<S>& R, const Vec3T<S>& v) {
+  if (j.variable != JointVariable::Theta) return R.transpose() * v;
+  const S &ct = R(0, 0), &st = R(1, 0);
+  const S u1 = ct * v[1] - st * v[0];
+  return Vec3T<S>(ct * v[0] + st * v[1], S(c.ca) * u1 + S(c.sa) * v[2], S(c.ca) * v[2] - S(c.sa) * u1);
+}
+
+/// A_{i−1,i} v (child frame to parent frame), as rotateToChild.
+template <class S>
+inline Vec3T<S> rotateToParent(const DHJoint& j, const JointConstants& c, const Mat3T<S>& R, const Vec3T<S>& v) {
+  if (j.variable != JointVariable::Theta) return R * v;
+  const S &ct = R(0, 0), &st = R(1, 0);
+  const S u1 = S(c.ca) * v[1] - S(c.sa) * v[2];
+  return Vec3T<S>(ct * v[0] - st * u1, st * v[0] + ct * u1, S(c.sa) * v[1] + S(c.ca) * v[2]);
+}
+
+/// A X Aᵀ for a symmetric X (an inertia moved from K_i to K_{i−1}), A as in rotateToChild. For the
+/// z-type revolute joint: two plane-rotation congruences, Rot(x, α) then Rot(z, θ), each
+///   Y_ii = c²X_ii − 2cs X_ij + s²X_jj,  Y_jj = s²X_ii + 2cs X_ij + c²X_jj,
+///   Y_ij = cs (X_ii − X_jj) + (c² − s²) X_ij,  Y_ik = c X_ik − s X_jk,  Y_jk = s X_ik + c X_jk
+/// on the plane (i, j) with k the axis (about half the products of A X Aᵀ).
+template <class S>
+inline Mat3T<S> congruenceToParent(const DHJoint& j, const JointConstants& c, const Mat3T<S>& R, const Mat3T<S>& X) {
+  if (j.variable != JointVariable::Theta) return R * X * R.transpose();
+  Mat3T<S> Y;
+  auto plane = [](const Mat3T<S>& A, Mat3T<S>& B, int i, int jj, int k, const S& co, const S& si) {
+    const S cc = co * co, ss = si * si, cs = co * si;
+    B(i, i) = cc * A(i, i) - S(2) * cs * A(i, jj) + ss * A(jj, jj);
+    B(jj, jj) = ss * A(i, i) + S(2) * cs * A(i, jj) + cc * A(jj, jj);
+    B(i, jj) = B(jj, i) = cs * (A(i, i) - A(jj, jj)) + (cc - ss) * A(i, jj);
+    B(i, k) = B(k, i) = co * A(i, k) - si * A(jj, k);
+    B(jj, k) = B(k, jj) = si * A(i, k) + co * A(jj, k);
+    B(k, k) = A(k, k);
+  };
+  Mat3T<S> Z;
+  plane(X, Y, 1, 2, 0, S(c.ca), S(c.sa));   // Rot(x, α)
+  plane(Y, Z, 0, 1, 2, R(0, 0), R(1, 0));   // Rot(z, θ): cos θ = A_00, sin θ = A_10
+  return Z;
 }
 
 template <class S>
@@ -92,6 +151,8 @@ inline bool isFiniteScalar(const S& x) {
 /// Size and finiteness checks common to every entry point: BadInput naming the argument.
 template <class S>
 inline void checkVector(const Robot& robot, const VecXT<S>& v, const char* name) {
+  if constexpr (std::is_floating_point_v<S>)
+    if (v.size() == robot.dof() && v.allFinite()) return;  // the common case, vectorised
   if (v.size() != robot.dof())
     throwBadInput(std::string(name) + ": robot '" + robot.name + "' has " + std::to_string(robot.dof()) +
                   " joints, got a vector of length " + std::to_string(v.size()));

@@ -32,14 +32,12 @@ void crbaKernel(const Robot& robot, const VecXT<S>& q, DynamicsWorkspaceT<S>& ws
     if (i + 1 < n) {
       // shift composite i+1 from K_{i+1} into K_i: p = p_{i,i+1} in K_i, h_R = A h
       const Mat3T<S>& R = ws.R[i + 1];
-      const DHJoint& jc = robot.joints[i + 1];
-      const JointConstants& cc = ws.joint[i + 1];
-      const Vec3T<S> p = rotateToParent(jc, cc, R, ws.ps[i + 1]);
-      const Vec3T<S> hR = rotateToParent(jc, cc, R, ws.ch[i + 1]);
+      const Vec3T<S> p = R * ws.ps[i + 1];
+      const Vec3T<S> hR = R * ws.ch[i + 1];
       const S& mc = ws.cm[i + 1];
       m += mc;
       h += hR + mc * p;
-      I += congruenceToParent(jc, cc, R, ws.cI[i + 1]) + mc * crossGram(p) +
+      I += R * ws.cI[i + 1] * R.transpose() + mc * crossGram(p) +
            Mat3T<S>::Identity() * (S(2) * p.dot(hR)) - p * hR.transpose() - hR * p.transpose();
     }
     // Column i: momentum (f, n) of the composite moving with the unit twist (t, d) of joint i.
@@ -56,10 +54,8 @@ void crbaKernel(const Robot& robot, const VecXT<S>& q, DynamicsWorkspaceT<S>& ws
     }
     for (int j = i - 1; j >= 0; --j) {
       const Mat3T<S>& R = ws.R[j + 1];
-      const DHJoint& jj = robot.joints[j + 1];
-      const JointConstants& cj1 = ws.joint[j + 1];
-      nm = rotateToParent(jj, cj1, R, Vec3T<S>(nm + ws.ps[j + 1].cross(f)));
-      f = rotateToParent(jj, cj1, R, f);
+      nm = R * (nm + ws.ps[j + 1].cross(f));
+      f = R * f;
       const JointConstants& cj = ws.joint[j];
       H(i, j) = cj.t.template cast<S>().dot(nm) + cj.d.template cast<S>().dot(f);
       H(j, i) = H(i, j);

@@ -29,8 +29,11 @@ S kineticEnergy(const Robot& robot, const VecXT<S>& q, const VecXT<S>& qd, const
     K += S(0.5 * L.mass) * vc.squaredNorm() + S(0.5) * w.dot(L.inertia.template cast<S>() * w);
     if (hasArmature(options)) {
       const Actuator& act = robot.actuators[i];
-      K += S(0.5 * act.Jm * act.G * act.G) * qd[i] * qd[i];
-      if (hasRotorCouplings(options)) K += S(act.Jm * act.G) * qd[i] * c.axis.template cast<S>().dot(wr);
+      if (hasRotorCouplings(options))
+        K += S(act.Jm * act.G) * qd[i] * c.axis.template cast<S>().dot(wr) +
+             S(0.5 * act.Jm * act.G * act.G) * qd[i] * qd[i];
+      else
+        K += S(0.5 * act.Jm * act.G * act.G) * qd[i] * qd[i];
     }
     wp = w;
     vp = v;

@@ -21,14 +21,12 @@ void rneaKernel(const Robot& robot, const VecXT<S>& q, const VecXT<S>& qd, const
     Vec3T<S>& ps = ws.ps[i];
     localTransform(robot.joints[i], c, q[i], R, ps);
     const Vec3T<S> t = c.t.template cast<S>(), d = c.d.template cast<S>();
-    const DHJoint& joint = robot.joints[i];
-    const Vec3T<S> wr = rotateToChild(joint, c, R, wp), er = rotateToChild(joint, c, R, ep);  // parent's ω, ε in K_i
+    const Vec3T<S> wr = R.transpose() * wp, er = R.transpose() * ep;  // parent's ω, ε in K_i
     const Vec3T<S> tq = t * qd[i], dq = d * qd[i];
     const Vec3T<S> w = wr + tq;
     const Vec3T<S> e = er + t * qdd[i] + w.cross(tq);
-    // 2 ω × d q̇ − t q̇ × d q̇ = (2 ω_r + t q̇) × d q̇
-    ws.a[i] = rotateToChild(joint, c, R, ap) + er.cross(ps) + wr.cross(wr.cross(ps)) +
-              (S(2) * wr + tq).cross(dq) + d * qdd[i];
+    ws.a[i] = R.transpose() * ap + er.cross(ps) + wr.cross(wr.cross(ps)) + S(2) * w.cross(dq) -
+              tq.cross(dq) + d * qdd[i];
     ws.w[i] = w;
     ws.wd[i] = e;
     wp = w;
@@ -49,10 +47,8 @@ void rneaKernel(const Robot& robot, const VecXT<S>& q, const VecXT<S>& qd, const
     Vec3T<S> f = F, m = com.cross(F) + Ic * e + w.cross(Ic * w);
     if (i + 1 < n) {
       const Mat3T<S>& Rc = ws.R[i + 1];
-      const DHJoint& jc = robot.joints[i + 1];
-      const JointConstants& cc = ws.joint[i + 1];
-      f += rotateToParent(jc, cc, Rc, fc);
-      m += rotateToParent(jc, cc, Rc, Vec3T<S>(nc + ws.ps[i + 1].cross(fc)));
+      f += Rc * fc;
+      m += Rc * (nc + ws.ps[i + 1].cross(fc));
     }
     S ti = c.t.template cast<S>().dot(m) + c.d.template cast<S>().dot(f);
     nc = m;
@@ -62,12 +58,13 @@ void rneaKernel(const Robot& robot, const VecXT<S>& q, const VecXT<S>& qd, const
       //   joint i: K_R ν² q̈_i (reflected) + K_R ν⟨t_R, ε_{i−1}⟩ (full)     (3.126), (3.128)
       //   links before (full): reaction moment K_R ν (q̈_i t_R + ω_{i−1} × t_R q̇_i)   (3.124), (3.125)
       const Actuator& act = robot.actuators[i];
-      ti += S(act.Jm * act.G * act.G) * qdd[i];
       if (hasRotorCouplings(opt)) {
         const Vec3T<S> ax = c.axis.template cast<S>();
         const S JG(act.Jm * act.G);
-        ti += JG * (ax.dot(e) - S(c.kappa) * qdd[i]);
+        ti += JG * (ax.dot(e) - S(c.kappa) * qdd[i]) + S(act.Jm * act.G * act.G) * qdd[i];
         nc += JG * (ax * qdd[i] + w.cross(ax) * qd[i]);
+      } else {
+        ti += S(act.Jm * act.G * act.G) * qdd[i];
       }
     }
     if (opt.friction) ti += frictionTorque(robot.actuators[i], qd[i]);

@@ -98,50 +98,6 @@ inline void localTransform(const DHJoint& j, const JointConstants& c, const S& q
   ps << S(j.a), S(j.d) * sa, S(j.d) * ca;
 }
 
-/// A_{i−1,i}ᵀ v (parent frame to child frame) for the R of localTransform. For the z-type
-/// revolute joint A = Rot(z, θ)·Rot(x, α) is applied as two plane rotations (8 products instead
-/// of 9, and no dependence on the zero entry).   (1.120)
-template <class S>
-inline Vec3T<S> rotateToChild(const DHJoint& j, const JointConstants& c, const Mat3T<S>& R, const Vec3T<S>& v) {
-  if (j.variable != JointVariable::Theta) return R.transpose() * v;
-  const S &ct = R(0, 0), &st = R(1, 0);
-  const S u1 = ct * v[1] - st * v[0];
-  return Vec3T<S>(ct * v[0] + st * v[1], S(c.ca) * u1 + S(c.sa) * v[2], S(c.ca) * v[2] - S(c.sa) * u1);
-}
-
-/// A_{i−1,i} v (child frame to parent frame), as rotateToChild.
-template <class S>
-inline Vec3T<S> rotateToParent(const DHJoint& j, const JointConstants& c, const Mat3T<S>& R, const Vec3T<S>& v) {
-  if (j.variable != JointVariable::Theta) return R * v;
-  const S &ct = R(0, 0), &st = R(1, 0);
-  const S u1 = S(c.ca) * v[1] - S(c.sa) * v[2];
-  return Vec3T<S>(ct * v[0] - st * u1, st * v[0] + ct * u1, S(c.sa) * v[1] + S(c.ca) * v[2]);
-}
-
-/// A X Aᵀ for a symmetric X (an inertia moved from K_i to K_{i−1}), A as in rotateToChild. For the
-/// z-type revolute joint: two plane-rotation congruences, Rot(x, α) then Rot(z, θ), each
-///   Y_ii = c²X_ii − 2cs X_ij + s²X_jj,  Y_jj = s²X_ii + 2cs X_ij + c²X_jj,
-///   Y_ij = cs (X_ii − X_jj) + (c² − s²) X_ij,  Y_ik = c X_ik − s X_jk,  Y_jk = s X_ik + c X_jk
-/// on the plane (i, j) with k the axis (about half the products of A X Aᵀ).
-template <class S>
-inline Mat3T<S> congruenceToParent(const DHJoint& j, const JointConstants& c, const Mat3T<S>& R, const Mat3T<S>& X) {
-  if (j.variable != JointVariable::Theta) return R * X * R.transpose();
-  Mat3T<S> Y;
-  auto plane = [](const Mat3T<S>& A, Mat3T<S>& B, int i, int jj, int k, const S& co, const S& si) {
-    const S cc = co * co, ss = si * si, cs = co * si;
-    B(i, i) = cc * A(i, i) - S(2) * cs * A(i, jj) + ss * A(jj, jj);
-    B(jj, jj) = ss * A(i, i) + S(2) * cs * A(i, jj) + cc * A(jj, jj);
-    B(i, jj) = B(jj, i) = cs * (A(i, i) - A(jj, jj)) + (cc - ss) * A(i, jj);
-    B(i, k) = B(k, i) = co * A(i, k) - si * A(jj, k);
-    B(jj, k) = B(k, jj) = si * A(i, k) + co * A(jj, k);
-    B(k, k) = A(k, k);
-  };
-  Mat3T<S> Z;
-  plane(X, Y, 1, 2, 0, S(c.ca), S(c.sa));   // Rot(x, α)
-  plane(Y, Z, 0, 1, 2, R(0, 0), R(1, 0));   // Rot(z, θ): cos θ = A_00, sin θ = A_10
-  return Z;
-}
-
 template <class S>
 inline bool isFiniteScalar(const S& x) {
   using std::isfinite;

@@ -185,7 +185,7 @@ TEST(Cli, OptimizeIpoptLogGoesToTheOutputDirectoryOnly) {  // §O9.1 output.file
   const std::string out = freshDirectory("optimize-ipopt-log");
   const std::string problem = out + "/di.yaml";
   {
-    std::ifstream in("problems/optimize/di_min_time.yaml");
+    std::ifstream in(std::string(TRAJKIT_SOURCE_DIR) + "/problems/optimize/di_min_time.yaml");
     std::ostringstream text;
     text << in.rdbuf() << "output: {files: [ipopt_log]}\n";
     std::ofstream(problem) << text.str();

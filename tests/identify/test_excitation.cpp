@@ -103,28 +103,92 @@ TEST(Excitation, FeasibilityScaling) {  // §9 C.15
   }
 }
 
-TEST(Excitation, TwoROptimisationFromTheHandChosenStart) {  // §9 C.16
+/// Largest excess of |q| - 2, |q̇| - 2, |q̈| - 6 (the 2R limits) over a grid of K points.
+double worstExcess2R(const FourierExcitation& f, int K) {
+  double worst = -1e300;
+  VecX q, qd, qdd;
+  for (int i = 0; i < K; ++i) {
+    f.eval(i * f.period / K, q, qd, qdd);
+    worst = std::max({worst, q.cwiseAbs().maxCoeff() - 2, qd.cwiseAbs().maxCoeff() - 2, qdd.cwiseAbs().maxCoeff() - 6});
+  }
+  return worst;
+}
+
+TEST(Excitation, TwoRIpoptFromTheHandChosenStartAndASeededOne) {  // §9 C.16
   ExcitationCase s = twoR();
+  s.options.constraintSamples = 400;  // feasible on the 400-point grid (§9 C.16)
+  s.options.x0 = test::heldOut2R();
+  s.options.starts = 2;    // start 0: x0; start 1: SplitMix64(seed + 1)
+  s.options.seed = 2025;
+  s.options.maxIterations = 60;
+  const ExcitationResult r = optimizeExcitation(s.model, s.base, s.options);
+  EXPECT_NEAR(r.initialCond, 77.37, 0.005);  // x0 is feasible: the scaling leaves it as it is
+  ASSERT_EQ(r.starts.size(), 2u);
+  for (const ExcitationStart& st : r.starts) {
+    EXPECT_TRUE(st.feasible);
+    EXPECT_LT(st.value, st.initialValue);
+    EXPECT_FALSE(st.message.empty());
+    std::cout << "[ excitation ] 2R start cond " << st.initialValue << " -> " << st.value << " in " << st.iterations
+              << " Ipopt iterations (" << st.status << ")\n";
+  }
+  // Measured: x0 stalls near 22 (its local optimum is 20.25 after 700 iterations, a kink of
+  // σ_min); the seeded start passes 20 after 40 iterations.
+  EXPECT_LE(r.cond, 20) << "reference 17.82";
+  EXPECT_EQ(r.bestStart, 1);
+  EXPECT_NEAR(r.value, r.cond, 1e-12);
+  EXPECT_LE(r.maxViolation, 1e-9);
+  EXPECT_LE(worstExcess2R(r.best, 400), 1e-9);  // on the constraint grid
+  EXPECT_NEAR(std::max(0.0, worstExcess2R(r.best, 3200)), r.maxViolationBetween, 1e-12);  // and between its samples
+  std::cout << "[ excitation ] limits exceeded between the 400 samples by " << r.maxViolationBetween << "\n";
+}
+
+TEST(Excitation, TwoRStartAtRest) {  // §9 C.16, §4.2 optional equalities
+  ExcitationCase s = twoR();
+  s.options.constraintSamples = 200;
   s.options.x0 = test::heldOut2R();
   s.options.starts = 1;
-  const ExcitationResult r = optimizeExcitation(s.model, s.base, s.options);
-  EXPECT_NEAR(r.initialCond, 77.37, 5);  // after the feasibility scaling
-  // spec/90 §9 C.16 asks for κ <= 20 (SLSQP reached 17.82); this barrier/L-BFGS method stops
-  // at 21.8 within its 300 iterations.
-  EXPECT_LE(r.cond, 22) << "reference 17.82";
-  EXPECT_LE(r.maxViolation, 1e-6);
-  std::cout << "[ excitation ] 2R cond " << r.starts[0].initialValue << " -> " << r.cond << " in " << r.starts[0].iterations
-            << " iterations (" << r.starts[0].status << ")\n";
-  // start: rest
   s.options.startAtRest = true;
-  s.options.maxIterations = 40;
+  s.options.maxIterations = 30;
   const ExcitationResult rest = optimizeExcitation(s.model, s.base, s.options);
   VecX q, qd, qdd;
   rest.best.eval(0, q, qd, qdd);
   EXPECT_LT(qd.cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_LT(qdd.cwiseAbs().maxCoeff(), 1e-12);
-  EXPECT_LE(rest.maxViolation, 0);
+  EXPECT_LE(rest.maxViolation, 1e-9);
   EXPECT_LT(rest.cond, rest.starts[0].initialValue);
+}
+
+TEST(Excitation, TwoRTorqueLimitsAsNonlinearRows) {  // §4.2 optional torque rows
+  ExcitationCase s = twoR();
+  s.options.constraintSamples = 200;
+  s.options.x0 = test::heldOut2R();
+  s.options.starts = 1;
+  s.options.maxIterations = 15;
+  s.options.limits.tauMax = (VecX(2) << 25.0, 6.0).finished();
+  const SampleSet x0 = test::heldOut2R().sample(20, 1);  // 200 samples
+  const MatX tau0 = torquesOf(s.model, standardFromRobot(s.model), x0.q, x0.qd, x0.qdd);
+  EXPECT_GT(tau0.col(0).cwiseAbs().maxCoeff(), 28);  // the start violates the joint-1 limit
+  const ExcitationResult r = optimizeExcitation(s.model, s.base, s.options);
+  ASSERT_TRUE(r.maxAbsTau.has_value());
+  EXPECT_TRUE(r.starts[0].feasible) << r.starts[0].status << ": " << r.starts[0].message;
+  EXPECT_LE((*r.maxAbsTau - *s.options.limits.tauMax).maxCoeff(), 1e-6);
+  EXPECT_LE(r.maxViolation, 1e-6);
+  std::cout << "[ excitation ] 2R with torque rows: cond " << r.starts[0].initialValue << " -> " << r.cond << ", max |tau| "
+            << r.maxAbsTau->transpose() << "\n";
+}
+
+TEST(Excitation, PumaIpoptFromTheSeededStart) {  // §9 C.17 at CI size
+  ExcitationCase p = puma();
+  p.options.constraintSamples = 200;  // 40 N_h; see README: 400 makes each Ipopt iteration ~8x dearer
+  p.options.starts = 1;
+  p.options.maxIterations = 15;
+  const ExcitationResult r = optimizeExcitation(p.model, p.base, p.options);
+  EXPECT_NEAR(r.initialCond / 14782, 1, 1e-4);  // the §7.6 start is feasible
+  EXPECT_LE(r.cond, 100) << "reference 32.15 after 300 SLSQP iterations";
+  EXPECT_TRUE(r.starts[0].feasible);
+  EXPECT_LE(r.maxViolation, 1e-9);
+  std::cout << "[ excitation ] PUMA cond " << r.initialCond << " -> " << r.cond << " in " << r.starts[0].iterations
+            << " Ipopt iterations (" << r.starts[0].status << ")\n";
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
-// Excitation design (spec/90 §4): criterion with exact gradient, feasibility scaling, and a
-// log-barrier L-BFGS local solver from several seeded starts.
+// Excitation design (spec/90 §4): criterion with exact gradient, feasibility scaling, and the
+// Ipopt NLP of §4.4 (through optimize::solveNlp) from several seeded starts.
 #include "trajkit/identify/excitation.hpp"
 
 #include <Eigen/LU>
@@ -7,12 +7,13 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
-#include <deque>
+#include <cstdio>
 #include <limits>
 
 #include "trajkit/core/error.hpp"
 #include "trajkit/dynamics/jet.hpp"
 #include "trajkit/identify/random.hpp"
+#include "trajkit/optimize/nlp.hpp"
 
 namespace trajkit::identify {
 namespace {
@@ -145,73 +146,171 @@ void restEqualities(const Model& m, const ExcitationOptions& o, MatX& A, VecX& c
   }
 }
 
-class Problem {
+/// max_k |τ(z_k)| per joint with the nominal parameters, and the largest excess over tauMax.
+double torqueMaxima(const Model& cm, const VecX& pNominal, const Grid& g, const VecX& x, const std::optional<VecX>& tauMax,
+                    VecX* maxAbs) {
+  double worst = -kInf;
+  VecX tau, m = VecX::Zero(cm.n);
+  MatX dtau;
+  for (const MatX& B : g.B) {
+    torqueJacobianAny(cm, pNominal, B * x, tau, dtau);
+    m = m.cwiseMax(tau.cwiseAbs());
+    if (tauMax) worst = std::max(worst, (tau.cwiseAbs() - *tauMax).maxCoeff());
+  }
+  if (maxAbs) *maxAbs = m;
+  return worst;
+}
+
+/// The excitation NLP of §4.4 for optimize::solveNlp: x = [q0; a; b] (§4.1 layout), the criterion
+/// J(x) of §4.3 with its exact gradient, and the constraint rows
+///   z_k = B_k x within the position / velocity / acceleration box (§4.2, one two-sided row per
+///   grid point, joint and quantity; constant Jacobian holding only that joint's 2N_h + 1 columns),
+///   the `start: rest` equalities q̇(0) = q̈(0) = 0 [, q(0) = q_start] (linear), and
+///   −τ_max ≤ τ(z_k; p̂) ≤ τ_max with the nominal model (Jacobian ∂τ/∂z B_k by Jets).
+class ExcitationNlp final : public optimize::SparseNlp {
  public:
-  Problem(const Model& model, const BaseParameterMap& base, const ExcitationOptions& o)
-      : model_(model), base_(base), o_(o), grid_(constraintGrid(model, o)), cm_(criterionModel(model, o.vs)) {
-    if (o.limits.tauMax) pNominal_ = standardFromRobot(cm_);
+  ExcitationNlp(const Model& model, const BaseParameterMap& base, const ExcitationOptions& o, const Grid& grid,
+                const Model& cm, const VecX& pNominal, const VecX& start)
+      : model_(model), base_(base), o_(o), grid_(grid), cm_(cm), pNominal_(pNominal), start_(start) {
+    const int n = model.n, Nh = o.harmonics;
+    nx_ = n * (2 * Nh + 1);
+    // Columns of joint i: q0_i, a_i1..a_iNh, b_i1..b_iNh.
+    auto columnsOf = [&](int i, bool withQ0) {
+      std::vector<int> c;
+      if (withQ0) c.push_back(i);
+      for (int l = 0; l < Nh; ++l) c.push_back(n + i * Nh + l);
+      for (int l = 0; l < Nh; ++l) c.push_back(n + n * Nh + i * Nh + l);
+      return c;
+    };
+    auto addLinear = [&](const MatX& B, int r, double lo, double hi) {
+      Row row;
+      row.cols = columnsOf(r % n, r < n);
+      for (int c : row.cols) row.coef.push_back(B(r, c));
+      row.lo = lo;
+      row.hi = hi;
+      linear_.push_back(std::move(row));
+    };
+    for (const MatX& B : grid.B)
+      for (int r = 0; r < 3 * n; ++r)
+        if (std::isfinite(grid.lo[r]) || std::isfinite(grid.hi[r])) addLinear(B, r, grid.lo[r], grid.hi[r]);
+    if (o.startAtRest) {  // §4.2 optional equalities
+      FourierExcitation f;
+      f.period = o.period;
+      f.harmonics = Nh;
+      f.q0 = VecX::Zero(n);
+      f.a = f.b = MatX::Zero(n, Nh);
+      const MatX B0 = f.basis(0);
+      for (int r = n; r < 3 * n; ++r) addLinear(B0, r, 0, 0);
+      if (o.qStart)
+        for (int r = 0; r < n; ++r) addLinear(B0, r, (*o.qStart)[r], (*o.qStart)[r]);
+    }
+    torqueRows_ = o.limits.tauMax ? n * static_cast<int>(grid.B.size()) : 0;
+    nnzLinear_ = 0;
+    for (const Row& r : linear_) nnzLinear_ += static_cast<int>(r.cols.size());
   }
-  const Grid& grid() const { return grid_; }
 
-  /// Barrier terms: −Σ log(slack), gradient; returns +∞ when a slack is not positive.
-  double barrier(const VecX& x, VecX* grad) const {
-    double phi = 0;
-    if (grad) grad->setZero(x.size());
+  int numVariables() const override { return nx_; }
+  int numConstraints() const override { return static_cast<int>(linear_.size()) + torqueRows_; }
+  void bounds(double* xl, double* xu, double* gl, double* gu) const override {
     const int n = model_.n;
-    VecX tau;
-    MatX dtau;
-    for (const MatX& B : grid_.B) {
-      const VecX z = B * x;
-      VecX gz = VecX::Zero(3 * n);
-      for (int r = 0; r < 3 * n; ++r) {
-        if (std::isfinite(grid_.hi[r])) {
-          const double s = grid_.hi[r] - z[r];
-          if (!(s > 0)) return kInf;
-          phi -= std::log(s);
-          gz[r] += 1.0 / s;
-        }
-        if (std::isfinite(grid_.lo[r])) {
-          const double s = z[r] - grid_.lo[r];
-          if (!(s > 0)) return kInf;
-          phi -= std::log(s);
-          gz[r] -= 1.0 / s;
-        }
-      }
-      if (o_.limits.tauMax) {
-        torqueJacobianAny(cm_, pNominal_, z, tau, dtau);
-        for (int j = 0; j < n; ++j) {
-          const double su = (*o_.limits.tauMax)[j] - tau[j], sl = tau[j] + (*o_.limits.tauMax)[j];
-          if (!(su > 0) || !(sl > 0)) return kInf;
-          phi -= std::log(su) + std::log(sl);
-          gz += dtau.row(j).transpose() * (1.0 / su - 1.0 / sl);
-        }
-      }
-      if (grad) *grad += B.transpose() * gz;
+    for (int i = 0; i < nx_; ++i) xl[i] = -kInf, xu[i] = kInf;
+    for (int i = 0; i < n; ++i) xl[i] = grid_.lo[i], xu[i] = grid_.hi[i];  // q0 inside the position box
+    int r = 0;
+    for (const Row& row : linear_) gl[r] = row.lo, gu[r] = row.hi, ++r;
+    for (int t = 0; t < torqueRows_; ++t, ++r) {
+      const double m = (*o_.limits.tauMax)[t % n];
+      gl[r] = -m, gu[r] = m;
     }
-    return phi;
   }
+  void startingPoint(double* x) const override { std::copy(start_.data(), start_.data() + nx_, x); }
 
-  double maxTorqueViolation(const VecX& x, VecX* maxAbs) const {
-    double worst = -kInf;
-    VecX tau;
-    MatX dtau;
-    VecX m = VecX::Zero(model_.n);
-    for (const MatX& B : grid_.B) {
-      torqueJacobianAny(cm_, standardFromRobot(cm_), B * x, tau, dtau);
-      m = m.cwiseMax(tau.cwiseAbs());
-      if (o_.limits.tauMax) worst = std::max(worst, (tau.cwiseAbs() - *o_.limits.tauMax).maxCoeff());
-    }
-    if (maxAbs) *maxAbs = m;
-    return worst;
+  // Ipopt's new_x is relative to the last call of any callback (eval_g may have seen x first),
+  // so the criterion cache compares x itself.
+  bool objective(const double* x, bool, double& f) override {
+    if (!cached(x)) evaluate(x, false);
+    f = value_;
+    return std::isfinite(f);
   }
+  bool gradient(const double* x, bool, double* g) override {
+    if (!cached(x) || !haveGradient_) evaluate(x, true);
+    std::copy(grad_.data(), grad_.data() + nx_, g);
+    return grad_.allFinite();
+  }
+  bool constraints(const double* x, bool, double* g) override {
+    int r = 0;
+    for (const Row& row : linear_) {
+      double v = 0;
+      for (std::size_t c = 0; c < row.cols.size(); ++c) v += row.coef[c] * x[row.cols[c]];
+      g[r++] = v;
+    }
+    torqueRows(x, [&](const VecX& tau, const MatX&, const MatX&) {
+      for (int j = 0; j < model_.n; ++j) g[r++] = tau[j];
+    });
+    return true;
+  }
+  int jacobianNonzeros() const override { return nnzLinear_ + torqueRows_ * nx_; }
+  void jacobianStructure(int* rows, int* cols) const override {
+    int e = 0, r = 0;
+    for (const Row& row : linear_) {
+      for (int c : row.cols) rows[e] = r, cols[e++] = c;
+      ++r;
+    }
+    for (int t = 0; t < torqueRows_; ++t, ++r)
+      for (int c = 0; c < nx_; ++c) rows[e] = r, cols[e++] = c;
+  }
+  bool jacobianValues(const double* x, bool, double* values) override {
+    int e = 0;
+    for (const Row& row : linear_)
+      for (double c : row.coef) values[e++] = c;
+    torqueRows(x, [&](const VecX&, const MatX& dtau, const MatX& B) {
+      const MatX J = dtau * B;  // ∂τ/∂x = ∂τ/∂z B_k
+      for (int j = 0; j < model_.n; ++j)
+        for (int c = 0; c < nx_; ++c) values[e++] = J(j, c);
+    });
+    return true;
+  }
+  bool constraintsLinear() const override { return torqueRows_ == 0; }
 
  private:
+  struct Row {
+    std::vector<int> cols;
+    std::vector<double> coef;
+    double lo = 0, hi = 0;
+  };
+  /// Calls use(τ_k, ∂τ/∂z_k, B_k) for every constraint-grid point when torque rows exist.
+  template <class Use>
+  void torqueRows(const double* x, Use&& use) const {
+    if (!torqueRows_) return;
+    const Eigen::Map<const VecX> xv(x, nx_);
+    VecX tau;
+    MatX dtau;
+    for (const MatX& B : grid_.B) {
+      torqueJacobianAny(cm_, pNominal_, B * xv, tau, dtau);
+      use(tau, dtau, B);
+    }
+  }
+  bool cached(const double* x) const {
+    return haveValue_ && std::equal(x, x + nx_, xCached_.data());
+  }
+  void evaluate(const double* x, bool withGradient) {
+    xCached_ = Eigen::Map<const VecX>(x, nx_);
+    value_ = excitationCriterion(model_, base_, xCached_, o_, withGradient ? &grad_ : nullptr);
+    haveValue_ = true;
+    haveGradient_ = withGradient;
+  }
+
   const Model& model_;
   const BaseParameterMap& base_;
   const ExcitationOptions& o_;
-  Grid grid_;
-  Model cm_;
-  VecX pNominal_;
+  const Grid& grid_;
+  const Model& cm_;
+  const VecX& pNominal_;
+  VecX start_;
+  int nx_ = 0, torqueRows_ = 0, nnzLinear_ = 0;
+  std::vector<Row> linear_;
+  double value_ = 0;
+  VecX xCached_, grad_;
+  bool haveValue_ = false, haveGradient_ = false;
 };
 
 double maxLinearViolation(const Grid& g, const VecX& x, VecX* maxQ = nullptr, VecX* maxQd = nullptr,
@@ -357,142 +456,99 @@ ExcitationResult optimizeExcitation(const Model& model, const BaseParameterMap& 
   if (Nh < 1) throwBadInput("harmonics must be at least 1");
   if (o.criterionSamples * n < 4 * base.size())
     throwBadInput("criterion_samples must be at least 4 P_b / n = " + std::to_string((4 * base.size() + n - 1) / n));
-  const Problem prob(model, base, o);
-  // Null-space parameterisation x = xp + Z y of the rest equalities.
-  MatX Z = MatX::Identity(nx, nx);
-  VecX xp = VecX::Zero(nx);
-  if (o.startAtRest) {
-    MatX A;
-    VecX c;
-    restEqualities(model, o, A, c);
-    Eigen::CompleteOrthogonalDecomposition<MatX> cod(A);
-    xp = cod.solve(c);
-    Eigen::FullPivLU<MatX> lu(A);
-    Z = lu.kernel();
-    // orthonormalise
-    Z = Eigen::HouseholderQR<MatX>(Z).householderQ() * MatX::Identity(nx, Z.cols());
-  }
+  const Grid grid = constraintGrid(model, o);
+  const Model cm = criterionModel(model, o.vs);
+  const VecX pNominal = standardFromRobot(cm);
+  // `start: rest`: each start is projected onto the equalities A x = c before scaling (§4.2).
+  MatX A;
+  VecX c;
+  if (o.startAtRest) restEqualities(model, o, A, c);
+  const Eigen::CompleteOrthogonalDecomposition<MatX> cod = o.startAtRest ? Eigen::CompleteOrthogonalDecomposition<MatX>(A)
+                                                                          : Eigen::CompleteOrthogonalDecomposition<MatX>();
   VecX qMid(n);
   for (int i = 0; i < n; ++i) {
     const double lo = o.limits.qMin.size() ? o.limits.qMin[i] : -kInf, hi = o.limits.qMax.size() ? o.limits.qMax[i] : kInf;
     qMid[i] = std::isfinite(lo) && std::isfinite(hi) ? 0.5 * (lo + hi) : 0.0;
   }
+  optimize::SolverOptions so;  // §4.4 options
+  so.hessian = optimize::Hessian::LimitedMemory;
+  // L-BFGS memory 6 (Ipopt's default): each iteration costs 2 × memory extra KKT solves, and a
+  // memory of 20 did not reach lower κ on the 2R case (20.85 against 20.26 after 300 iterations).
+  so.limited_memory_max_history = 6;
+  so.mu_strategy = optimize::MuStrategy::Adaptive;
+  so.tol = o.tol;
+  so.max_iter = o.maxIterations;
+  so.bound_relax_factor = 0;  // the limits are hard: no relaxation of g_l, g_u
+  so.extra["acceptable_tol"] = o.acceptableTol;
+  so.progress_every = 10;
+  optimize::StderrProgress progress(so.progress_every);
+
   ExcitationResult result;
   result.value = kInf;
   for (int r = 0; r < std::max(1, o.starts); ++r) {
-    VecX x0(nx);
+    VecX x(nx);
     if (r == 0 && o.x0) {
-      x0 = o.x0->pack();
-    } else {
+      x = o.x0->pack();
+    } else {  // §4.4: q0 at mid-range, a, b ~ U(−0.1, 0.1) from SplitMix64(seed + r) in layout order
       SplitMix64 rng(o.seed + r);
-      x0.head(n) = qMid;
-      for (int i = n; i < nx; ++i) x0[i] = rng.uniform(-0.1, 0.1);  // 0.2 u − 0.1
+      x.head(n) = qMid;
+      for (int i = n; i < nx; ++i) x[i] = rng.uniform(-0.1, 0.1);
     }
-    // Feasibility: scale a, b (§4.2), strictly inside for the barrier.
-    if (o.startAtRest) x0 = xp + Z * (Z.transpose() * (x0 - xp));
-    double s = feasibilityScale(model, x0, o);
-    VecX x = x0;
-    x.tail(nx - n) *= 0.98 * s;
-    if (o.startAtRest) {  // q0 moves with the scaling only through q(0); project again
-      x = xp + Z * (Z.transpose() * (x - xp));
-    }
-    for (int shrink = 0; shrink < 60 && !std::isfinite(prob.barrier(x, nullptr)); ++shrink) {
-      x.tail(nx - n) *= 0.5;
-      if (o.startAtRest) x = xp + Z * (Z.transpose() * (x - xp));
-    }
-    if (!std::isfinite(prob.barrier(x, nullptr)))
-      throwNumerical("excitation: no strictly feasible start (check the limits, tau_max and start.q)");
+    if (o.startAtRest) x -= cod.solve(A * x - c);
+    x.tail(nx - n) *= feasibilityScale(model, x, o);  // §4.2 feasible start
     ExcitationStart st;
     double c0 = 0;
     st.initialValue = excitationCriterion(model, base, x, o, nullptr, &c0);
     if (r == 0) result.initialCond = c0;
-    // Log-barrier outer loop with L-BFGS inner iterations on y.
-    VecX y = Z.transpose() * (x - xp);
-    const int outer = 5;
-    const int inner = std::max(1, o.maxIterations / outer);
-    double mu = 1e-3 * std::abs(st.initialValue);
-    bool converged = false;
-    int iters = 0;
-    for (int it = 0; it < outer; ++it, mu *= 0.1) {
-      auto phi = [&](const VecX& yy, VecX* g) {
-        const VecX xx = xp + Z * yy;
-        VecX gb, gj;
-        const double b = prob.barrier(xx, g ? &gb : nullptr);
-        if (!std::isfinite(b)) return kInf;
-        const double J = excitationCriterion(model, base, xx, o, g ? &gj : nullptr);
-        if (g) *g = Z.transpose() * (gj + mu * gb);
-        return J + mu * b;
-      };
-      VecX g;
-      double f = phi(y, &g);
-      std::deque<std::pair<VecX, VecX>> mem;
-      converged = false;
-      for (int k = 0; k < inner; ++k, ++iters) {
-        if (g.norm() <= o.tol * (1 + std::abs(f))) {
-          converged = true;
-          break;
-        }
-        // two-loop recursion
-        VecX d = -g;
-        std::vector<double> alpha(mem.size());
-        for (int i = static_cast<int>(mem.size()) - 1; i >= 0; --i) {
-          alpha[i] = mem[i].first.dot(d) / mem[i].second.dot(mem[i].first);
-          d -= alpha[i] * mem[i].second;
-        }
-        if (!mem.empty()) d *= mem.back().first.dot(mem.back().second) / mem.back().second.squaredNorm();
-        else d *= 0.01 / std::max(g.norm(), 1e-300);
-        for (std::size_t i = 0; i < mem.size(); ++i) {
-          const double beta = mem[i].second.dot(d) / mem[i].second.dot(mem[i].first);
-          d += (alpha[i] - beta) * mem[i].first;
-        }
-        if (g.dot(d) >= 0) {
-          d = -g * (0.01 / std::max(g.norm(), 1e-300));
-          mem.clear();
-        }
-        double step = 1;
-        VecX yn, gn;
-        double fn = kInf;
-        for (int ls = 0; ls < 40; ++ls, step *= 0.5) {
-          yn = y + step * d;
-          fn = phi(yn, &gn);
-          if (std::isfinite(fn) && fn <= f + 1e-4 * step * g.dot(d)) break;
-          fn = kInf;
-        }
-        if (!std::isfinite(fn)) {
-          converged = true;  // no descent possible along d: a stationary point to line-search precision
-          break;
-        }
-        const VecX sv = yn - y, yv = gn - g;
-        if (sv.dot(yv) > 1e-12 * sv.norm() * yv.norm()) {
-          mem.emplace_back(sv, yv);
-          if (mem.size() > 10) mem.pop_front();
-        }
-        const bool small = std::abs(f - fn) <= 1e-12 * (1 + std::abs(f));
-        y = yn;
-        f = fn;
-        g = gn;
-        if (small) {
-          converged = true;
-          break;
-        }
-      }
+    if (o.progress)
+      std::fprintf(stderr, "identify: excitation start %d of %d, %s %.6g\n", r + 1, std::max(1, o.starts),
+                   criterionName(o.criterion), st.initialValue);
+    ExcitationNlp nlp(model, base, o, grid, cm, pNominal, x);
+    const optimize::SolveSummary sum = optimize::solveNlp(nlp, so, o.progress ? &progress : nullptr);
+    st.iterations = sum.iterations;
+    st.ipoptStatus = sum.return_name;
+    st.message = sum.message;
+    if (sum.solution.x.size() != static_cast<std::size_t>(nx)) {
+      st.status = sum.return_name;
+      st.feasible = false;
+      result.starts.push_back(st);
+      continue;
     }
-    x = xp + Z * y;
-    st.iterations = iters;
+    x = Eigen::Map<const VecX>(sum.solution.x.data(), nx);
+    // Ipopt meets the linear rows to its constraint tolerance; the closed-form scaling of §4.2
+    // makes the returned point exactly feasible on the grid (s = 1 when it already is).
+    x.tail(nx - n) *= std::min(1.0, feasibilityScale(model, x, o));
+    st.feasible = maxLinearViolation(grid, x) <= 1e-9 &&
+                  (!o.limits.tauMax || torqueMaxima(cm, pNominal, grid, x, o.limits.tauMax, nullptr) <= 1e-6);
+    const bool converged = optimize::succeeded(sum.status);
+    st.status = converged ? sum.return_name
+                : sum.status == optimize::Status::MaxIterations && st.feasible ? "max_iter_feasible"
+                                                                               : sum.return_name;
+    st.converged = converged;
+    if (st.status == "max_iter_feasible")
+      st.message = "stopped at the iteration limit (" + std::to_string(sum.iterations) +
+                   ") at a feasible point; raise ipopt.max_iter for a lower criterion";
     st.value = excitationCriterion(model, base, x, o);
-    st.status = converged ? "converged" : "max_iter_feasible";
+    if (o.progress)
+      std::fprintf(stderr, "identify: excitation start %d: %s %.6g after %d iterations (%s)\n", r + 1,
+                   criterionName(o.criterion), st.value, st.iterations, st.status.c_str());
     result.starts.push_back(st);
-    if (st.value < result.value) {
+    if (st.feasible && st.value < result.value) {
       result.value = st.value;
       result.bestStart = r;
       result.best = FourierExcitation::unpack(x, n, Nh, o.period);
     }
   }
+  if (!std::isfinite(result.value)) {
+    std::string why;
+    for (std::size_t r = 0; r < result.starts.size(); ++r)
+      why += "; start " + std::to_string(r) + ": " + result.starts[r].status + " (" + result.starts[r].message + ")";
+    throwNumerical("excitation: no start ended at a feasible point" + why);
+  }
   const VecX xb = result.best.pack();
   excitationCriterion(model, base, xb, o, nullptr, &result.cond, &result.sigmaMin);
   // κ of the column-normalised base regressor (reported with every criterion).
   {
-    const Model cm = criterionModel(model, o.vs);
     MatX Wb(n * o.criterionSamples, base.size());
     VecX q, qd, qdd;
     for (int k = 0; k < o.criterionSamples; ++k) {
@@ -504,10 +560,15 @@ ExcitationResult optimizeExcitation(const Model& model, const BaseParameterMap& 
     const VecX sv = Eigen::BDCSVD<MatX>(Wb * c.asDiagonal()).singularValues();
     result.condNormalised = sv[0] / sv[sv.size() - 1];
   }
-  result.maxViolation = maxLinearViolation(prob.grid(), xb, &result.maxAbsQ, &result.maxAbsQd, &result.maxAbsQdd);
+  result.maxViolation = maxLinearViolation(grid, xb, &result.maxAbsQ, &result.maxAbsQd, &result.maxAbsQdd);
+  {  // the same rows between the grid points: 8 K_g points (limits are enforced at K_g only)
+    ExcitationOptions fine = o;
+    fine.constraintSamples = 8 * o.constraintSamples;
+    result.maxViolationBetween = std::max(0.0, maxLinearViolation(constraintGrid(model, fine), xb));
+  }
   if (o.limits.tauMax) {
     VecX m;
-    result.maxViolation = std::max(result.maxViolation, prob.maxTorqueViolation(xb, &m));
+    result.maxViolation = std::max(result.maxViolation, torqueMaxima(cm, pNominal, grid, xb, o.limits.tauMax, &m));
     result.maxAbsTau = m;
   }
   return result;

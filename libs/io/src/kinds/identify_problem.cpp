@@ -320,7 +320,7 @@ ParametersSpec readParameters(const Value& v, const ProblemContext& context, con
 ExcitationOptions readExcitation(const Value& v, const Robot& robot, double& outFs, int& outPeriods) {
   const int n = robot.dof();
   v.allowKeys({"period", "harmonics", "criterion", "k2", "scaling", "criterion_samples", "constraint_samples", "coulomb",
-               "limits", "start", "method", "starts", "seed", "x0", "optimizer", "output"});
+               "limits", "start", "method", "starts", "seed", "x0", "ipopt", "output"});
   ExcitationOptions o;
   o.limits = limitsFromRobot(robot);
   if (auto x = v.find("period")) o.period = x->positive();
@@ -369,7 +369,7 @@ ExcitationOptions readExcitation(const Value& v, const Robot& robot, double& out
       o.startAtRest = x->choice({"periodic", "rest"}) == "rest";
     }
   }
-  if (auto x = v.find("method")) x->choice({"barrier_lbfgs"});
+  if (auto x = v.find("method")) x->choice({"ipopt"});
   if (auto x = v.find("starts")) {
     o.starts = x->integer();
     if (o.starts < 1) x->fail("expected at least one start");
@@ -391,13 +391,14 @@ ExcitationOptions readExcitation(const Value& v, const Robot& robot, double& out
       o.x0 = f;
     }
   }
-  if (auto x = v.find("optimizer")) {
-    x->allowKeys({"max_iter", "tol"});
+  if (auto x = v.find("ipopt")) {
+    x->allowKeys({"max_iter", "tol", "acceptable_tol"});
     if (auto m = x->find("max_iter")) {
       o.maxIterations = m->integer();
       if (o.maxIterations < 1) m->fail("expected a positive integer");
     }
     if (auto t = x->find("tol")) o.tol = t->positive();
+    if (auto t = x->find("acceptable_tol")) o.acceptableTol = t->positive();
   }
   if (auto x = v.find("output")) {
     x->allowKeys({"sample_rate", "periods"});
@@ -599,18 +600,27 @@ void solve(const Spec& spec, Output& out) {
   if (spec.excitation) {
     t0 = clock::now();
     progress(spec, "designing the excitation (" + std::to_string(spec.excitation->starts) + " starts)");
-    const ExcitationResult er = optimizeExcitation(model, base, *spec.excitation);
+    ExcitationOptions eo = *spec.excitation;
+    eo.progress = !spec.quiet;
+    const ExcitationResult er = optimizeExcitation(model, base, eo);
     timings["excitation"] = seconds(t0);
     designed = er.best;
     json starts = json::array();
     for (const ExcitationStart& s : er.starts)
-      starts.push_back({{"status", s.status}, {"value", s.value}, {"initial_value", s.initialValue}, {"iterations", s.iterations}});
+      starts.push_back({{"status", s.status}, {"ipopt_status", s.ipoptStatus}, {"message", s.message},
+                        {"converged", s.converged}, {"feasible", s.feasible}, {"value", num(s.value)},
+                        {"initial_value", s.initialValue}, {"iterations", s.iterations}});
     res["excitation"] = {{"period", er.best.period}, {"harmonics", er.best.harmonics}, {"criterion", criterionName(spec.excitation->criterion)},
-                         {"method", "barrier_lbfgs"}, {"value", er.value}, {"cond", er.cond}, {"sigma_min", er.sigmaMin},
+                         {"method", "ipopt"}, {"value", er.value}, {"cond", er.cond}, {"sigma_min", er.sigmaMin},
                          {"cond_normalised", er.condNormalised}, {"initial_cond", er.initialCond}, {"q0", vec(er.best.q0)},
                          {"a", mat(er.best.a)}, {"b", mat(er.best.b)}, {"starts", starts}, {"best_start", er.bestStart},
                          {"max_abs", {{"q", vec(er.maxAbsQ)}, {"qd", vec(er.maxAbsQd)}, {"qdd", vec(er.maxAbsQdd)}}},
-                         {"max_constraint_violation", er.maxViolation}, {"feasible", er.maxViolation <= 1e-9}};
+                         {"max_constraint_violation", er.maxViolation}, {"feasible", er.maxViolation <= 1e-9},
+                         {"max_violation_between_samples", er.maxViolationBetween}};
+    if (er.maxViolationBetween > 1e-9)
+      warnings.push_back("excitation: between the " + std::to_string(spec.excitation->constraintSamples) +
+                         " constraint samples a position, velocity or acceleration limit is exceeded by up to " +
+                         std::to_string(er.maxViolationBetween) + " (raise constraint_samples)");
     if (er.maxAbsTau) res["excitation"]["max_abs"]["tau"] = vec(*er.maxAbsTau);
     res["excitation"]["hints"] = json::array({"run at least 5 periods, discard the first, average the rest (spec/90 §4.5)",
                                               "sample at f_s >= 100 Hz and f_s >= 40 N_h / T"});

@@ -4,10 +4,12 @@
 // −log det WᵀW) under position, velocity and acceleration limits (linear in the coefficients)
 // and optional torque limits, from several seeded starts.
 //
-// Solver: a log-barrier interior method with L-BFGS inner iterations and a backtracking line
-// search that keeps every constraint strictly satisfied on the constraint grid, using the exact
-// criterion gradient of §4.3 (singular-vector formula, Jets over the regressor). `start: rest`
-// equalities are eliminated by a null-space basis.
+// Solver (§4.4): Ipopt through optimize::solveNlp (limited-memory Hessian, adaptive μ), with the
+// exact criterion gradient of §4.3 (singular-vector formula, Jets over the regressor), the
+// limits as rows at the constraint-grid points (linear in the coefficients, constant sparse
+// Jacobian; torque rows by Jets), the `start: rest` equalities as linear equality rows. Each
+// start is made feasible by the closed-form scaling of §4.2, and so is each returned point
+// (Ipopt meets the rows only to its tolerance).
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -43,14 +45,22 @@ struct ExcitationOptions {
   int starts = 8;
   std::uint64_t seed = 2024;
   std::optional<FourierExcitation> x0;  ///< start 0 (default: q0 at mid-range, a = b = 0.1 u)
-  int maxIterations = 300;              ///< inner iterations in total per start
-  double tol = 1e-6;
+  int maxIterations = 300;     ///< Ipopt max_iter per start
+  double tol = 1e-6;           ///< Ipopt tol
+  double acceptableTol = 1e-4; ///< Ipopt acceptable_tol
+  bool progress = false;       ///< one line per start and Ipopt's iterations (every 10th) on stderr
 };
 
 struct ExcitationStart {
-  std::string status;  ///< converged | max_iter_feasible
-  double value = 0;
-  double initialValue = 0;
+  /// Ipopt's return status (Solve_Succeeded, Solved_To_Acceptable_Level, ...), except
+  /// max_iter_feasible: the iteration limit was reached at a feasible point (§4.4).
+  std::string status;
+  std::string ipoptStatus;  ///< Ipopt's ApplicationReturnStatus name
+  std::string message;      ///< what the status means and what to change (optimize::describe)
+  bool converged = false;   ///< optimal or acceptable
+  bool feasible = false;    ///< the returned point satisfies every row on the constraint grid
+  double value = 0;         ///< J at the returned point (after the feasibility scaling)
+  double initialValue = 0;  ///< J at the (scaled) start
   int iterations = 0;
 };
 
@@ -62,6 +72,9 @@ struct ExcitationResult {
   std::vector<ExcitationStart> starts;
   VecX maxAbsQ, maxAbsQd, maxAbsQdd;  ///< on the constraint grid
   double maxViolation = 0;            ///< of the linear rows on the constraint grid (≤ 0: feasible)
+  /// Largest excess of the position / velocity / acceleration limits on a grid 8× finer than
+  /// the constraint grid (0 when none): what the limits are exceeded by between the samples.
+  double maxViolationBetween = 0;
   std::optional<VecX> maxAbsTau;
 };
 

@@ -119,13 +119,16 @@ void BM_ExcitationOneStart(benchmark::State& state) {
   o.limits = limitsFromRobot(p.model.robot);
   o.starts = 1;
   o.maxIterations = 100;
+  // Ipopt: 200 constraint samples (40 N_h); at spec/90's default 400 each iteration is ~8x dearer
+  // (MUMPS' ordering above ~10 000 KKT rows), about 4 min for 100 iterations.
+  o.constraintSamples = static_cast<int>(state.range(0));
   for (auto _ : state) {
     const ExcitationResult r = optimizeExcitation(p.model, p.base, o);
     state.counters["cond"] = r.cond;
     state.counters["cond0"] = r.initialCond;
   }
 }
-BENCHMARK(BM_ExcitationOneStart)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_ExcitationOneStart)->Arg(200)->Unit(benchmark::kSecond)->Iterations(1);
 
 /// §7.6 Monte Carlo: 40 runs per level, WLS, Butterworth 5 Hz periodic.
 void monteCarloReport() {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "trajkit/control/gain_checks.hpp"
 #include "trajkit/core/error.hpp"
@@ -23,6 +24,32 @@ void slotineLiRegressor(const Robot& robot, const VecX& q, const VecX& qd, const
   Y -= 0.25 * scratch.Y;
 }
 
+void requireSlotineLiGains(const SlotineLiGains& g, int n, int p, const char* who) {
+  requireGainVector(g.KD, n, who, "KD", false);
+  requireGainVector(g.Gamma, p, who, "Gamma", false);
+  requireGainVector(g.k, n, who, "k", true, true);
+  requireGainVector(g.phi, n, who, "phi", true, true);
+  if (g.dead_zone && g.phi.size() == 0) throwBadInput(std::string(who) + ": the dead zone needs the layer widths phi");
+}
+
+void slotineLiLaw(const MatX& Y, const VecX& theta, const VecX& s, const VecX& p, const SlotineLiGains& g,
+                  VecX& tau, VecX& sD, VecX& rate) {
+  tau.noalias() = Y * theta;              // Ĥq̈_r + Ĉq̇_r + D̂
+  tau += p + g.KD.cwiseProduct(s);        // (7.38d) / (7.50c)
+  sD = s;
+  const Eigen::Index n = s.size();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double phi = g.phi.size() ? g.phi[i] : 0.0;
+    if (g.k.size()) {
+      const double sw = phi > 0 ? std::clamp(s[i] / phi, -1.0, 1.0) : (s[i] > 0) - (s[i] < 0);  // (5.133)
+      tau[i] += g.k[i] * sw;  // (7.42b)
+    }
+    if (g.dead_zone && std::abs(s[i]) <= phi) sD[i] = 0;  // (7.46): adaptation frozen in the layer
+  }
+  rate.noalias() = Y.transpose() * sD;  // (7.39) Γ⁻¹ Yᵀ s
+  rate.array() /= g.Gamma.array();
+}
+
 SlotineLiJoint::SlotineLiJoint(const Robot& model, Reference reference, SlotineLiGains gains, DynamicsOptions terms)
     : model_(model), ref_(std::move(reference)), g_(std::move(gains)), terms_(terms), ws_(model) {
   const int n = model_.dof();
@@ -30,16 +57,12 @@ SlotineLiJoint::SlotineLiJoint(const Robot& model, Reference reference, SlotineL
   requireReferenceDim(ref_.dim(), n, "SlotineLiJoint", "joints");
   requireGainVector(g_.Lambda, n, "SlotineLiJoint", "Lambda", false);
   requireGainVector(g_.KP, n, "SlotineLiJoint", "KP", true);
-  requireGainVector(g_.KD, n, "SlotineLiJoint", "KD", false);
-  requireGainVector(g_.Gamma, p, "SlotineLiJoint", "Gamma", false);
-  requireGainVector(g_.k, n, "SlotineLiJoint", "k", true, true);
-  requireGainVector(g_.phi, n, "SlotineLiJoint", "phi", true, true);
-  if (g_.dead_zone && g_.phi.size() == 0) throwBadInput("SlotineLiJoint: the dead zone needs the layer widths phi");
+  requireSlotineLiGains(g_, n, p, "SlotineLiJoint");
   theta0_ = dynamicParameters(model_);
   theta_ = theta0_;
   rate_ = VecX::Zero(p);
   Y_ = MatX::Zero(n, p);
-  qa_ = qda_ = qdda_ = e_ = integral_ = qdr_ = qddr_ = s_ = sD_ = VecX::Zero(n);
+  qa_ = qda_ = qdda_ = e_ = integral_ = qdr_ = qddr_ = s_ = sD_ = p_ = VecX::Zero(n);
 }
 
 void SlotineLiJoint::reset() {
@@ -63,20 +86,8 @@ void SlotineLiJoint::compute(double t, const VecX& q, const VecX& qd, VecX& tau)
   qddr_ = qdda_ + g_.Lambda.cwiseProduct(qda_ - qd);   // (7.38c)
   s_ = qdr_ - qd;                                       // (7.26)
   slotineLiRegressor(model_, q, qd, qdr_, qddr_, ws_, scratch_, Y_, terms_);
-  tau.noalias() = Y_ * theta_;                                                        // Ĥq̈_r + Ĉq̇_r + D̂
-  tau += g_.KP.cwiseProduct(g_.Lambda.cwiseProduct(integral_)) + g_.KD.cwiseProduct(s_);  // (7.38d)
-  sD_ = s_;
-  const int n = model_.dof();
-  for (int i = 0; i < n; ++i) {
-    const double phi = g_.phi.size() ? g_.phi[i] : 0.0;
-    if (g_.k.size()) {
-      const double sw = phi > 0 ? std::clamp(s_[i] / phi, -1.0, 1.0) : (s_[i] > 0) - (s_[i] < 0);  // (5.133)
-      tau[i] += g_.k[i] * sw;  // (7.42b)
-    }
-    if (g_.dead_zone && std::abs(s_[i]) <= phi) sD_[i] = 0;  // (7.46): adaptation frozen in the layer
-  }
-  rate_.noalias() = Y_.transpose() * sD_;  // (7.39) Γ⁻¹ Yᵀ s
-  rate_.array() /= g_.Gamma.array();
+  p_ = g_.KP.cwiseProduct(g_.Lambda.cwiseProduct(integral_));  // K_P(q_r − q)
+  slotineLiLaw(Y_, theta_, s_, p_, g_, tau, sD_, rate_);        // (7.38d), (7.39)
 }
 
 std::vector<std::string> SlotineLiJoint::signalNames() const {

@@ -15,6 +15,7 @@
 #include "trajkit/control/free_motion.hpp"
 #include "trajkit/control/joint_control.hpp"
 #include "trajkit/control/slotine_li.hpp"
+#include "trajkit/control/slotine_li_cartesian.hpp"
 #include "trajkit/core/error.hpp"
 #include "trajkit/dynamics/crba.hpp"
 #include "trajkit/control/mrac.hpp"
@@ -29,7 +30,7 @@ namespace {
 
 // The controller types of spec/40 §9 this kind runs, by family.
 const std::vector<std::string> kJointTypes = {"decentralized_servo", "computed_torque", "joint_pid", "sliding_robot", "perturbation_lq", "slotine_li_joint", "mrac"};
-const std::vector<std::string> kCartesianTypes = {"rmac", "stiffness", "impedance", "hybrid"};
+const std::vector<std::string> kCartesianTypes = {"rmac", "slotine_li_cartesian", "stiffness", "impedance", "hybrid"};
 
 bool isCartesian(const std::string& type) {
   return std::find(kCartesianTypes.begin(), kCartesianTypes.end(), type) != kCartesianTypes.end();
@@ -186,6 +187,14 @@ struct ControllerSetup {
   nlohmann::json design;    // what the controller's design computed (written as result.json "design")
 };
 
+/// The robust term (7.42) and dead zone (7.46) keys shared by both Slotine–Li forms.
+void readSlotineLiRobust(const Value& c, int n, SlotineLiGains& g) {
+  if (c.has("k")) g.k = readGain(c, "k", n, true);
+  if (c.has("phi")) g.phi = readGain(c, "phi", n, true);
+  g.dead_zone = c.has("dead_zone") && c.at("dead_zone", "").boolean();
+  if (g.dead_zone && g.phi.size() == 0) c.at("dead_zone", "").fail("the adaptation dead zone needs the layer widths 'phi'");
+}
+
 ControllerSetup readController(const Value& c, const Robot& model, const Reference& ref, double model_period,
                                const std::vector<ContactPlane>& env, const Robot& robot, const Mat3& R_start,
                                const SimulationOptions& o) {
@@ -326,10 +335,7 @@ ControllerSetup readController(const Value& c, const Robot& model, const Referen
     g.KP = readGain(c, "KP", n, true, 0.0);
     g.KD = readGain(c, "KD", n, false);
     g.Gamma = readGain(c, "Gamma", parameterCount(robot), false);
-    if (c.has("k")) g.k = readGain(c, "k", n, true);
-    if (c.has("phi")) g.phi = readGain(c, "phi", n, true);
-    g.dead_zone = c.has("dead_zone") && c.at("dead_zone", "").boolean();
-    if (g.dead_zone && g.phi.size() == 0) c.at("dead_zone", "").fail("the adaptation dead zone needs the layer widths 'phi'");
+    readSlotineLiRobust(c, n, g);
     setup.slotine = g;
     setup.make = [=] { return std::make_unique<SlotineLiJoint>(model, ref, g); };
   } else if (type == "mrac") {
@@ -380,6 +386,20 @@ ControllerSetup readController(const Value& c, const Robot& model, const Referen
       if (auto oe = c.find("orientation_error")) setup.task.exact_orientation = oe->choice({"approximate", "exact"}) == "exact";
       const TaskSpace task = setup.task;
       setup.make = [=] { return std::make_unique<Rmac>(model, task, ref, k1, k2); };
+    } else if (type == "slotine_li_cartesian") {
+      c.allowKeys({"type", "task", "orientation", "Lambda", "KD", "Gamma", "k", "phi", "dead_zone"});
+      if (m != n)
+        (c.has("task") ? c.at("task", "") : c).fail("Slotine-Li in Cartesian coordinates needs J^-1 (7.50a): as many task axes as joints (" +
+                                                   std::to_string(n) + "), got " + std::to_string(m));
+      SlotineLiGains g;
+      g.Lambda = readGain(c, "Lambda", m, false);
+      g.KD = readGain(c, "KD", n, false);
+      g.Gamma = readGain(c, "Gamma", parameterCount(robot), false);
+      readSlotineLiRobust(c, n, g);
+      if (auto o = c.find("orientation")) setup.task.R_a = o->rotation();
+      setup.slotine = g;
+      const TaskSpace task = setup.task;
+      setup.make = [=] { return std::make_unique<SlotineLiCartesian>(model, task, ref, g); };
     } else if (type == "stiffness" || type == "impedance") {
       c.allowKeys({"type", "task", "orientation", "Kp", "Kv"});
       const VecX Kp = readGain(c, "Kp", m, false);
@@ -566,28 +586,34 @@ ProblemKind controlSimulateKind() {
         j["contact_force"] = {{"final", toJson(VecX(log.force.row(N - 1).transpose()))},
                               {"max_abs", columnStatistics(log.force)["max_abs"]}};
       }
-      if (type == "slotine_li_joint") {
-        // V = ½ sᵀH(q)s + ½ (q_r − q)ᵀK_P(q_r − q) + ½ α̃ᵀΓα̃  (7.28), with the plant's α.
+      const bool slotine = type == "slotine_li_joint" || type == "slotine_li_cartesian";
+      if (slotine) {
+        // V = ½ sᵀH(q)s + ½ (q_r − q)ᵀK_P(q_r − q) + ½ α̃ᵀΓα̃  (7.28), with the plant's α; in
+        // Cartesian coordinates s = s̃ = q̇_r − q̇ and K̃_P = 0 (7.50).
         const SlotineLiGains& g = setup.slotine;
+        const bool joint = type == "slotine_li_joint";
+        const Eigen::Index th = joint ? 2 * n : n;  // the estimate's first signal column
         const VecX alpha = dynamicParameters(robot);
         DynamicsWorkspace ws(robot);
         MatX H(n, n);
         VecX V(N);
         for (Eigen::Index k = 0; k < N; ++k) {
           const VecX s = sig.row(k).segment(0, n).transpose();
-          const VecX ie = g.Lambda.cwiseProduct(sig.row(k).segment(n, n).transpose());
-          const VecX at = alpha - sig.row(k).segment(2 * n, alpha.size()).transpose();
+          const VecX ie = joint ? VecX(g.Lambda.cwiseProduct(sig.row(k).segment(n, n).transpose())) : VecX::Zero(n);
+          const VecX KPie = joint ? VecX(g.KP.cwiseProduct(ie)) : VecX::Zero(n);
+          const VecX at = alpha - sig.row(k).segment(th, alpha.size()).transpose();
           const VecX q = log.q.row(k).transpose();
           crba<double>(robot, q, ws, H, o.dynamics);
-          V[k] = 0.5 * s.dot(H * s) + 0.5 * ie.dot(g.KP.cwiseProduct(ie)) + 0.5 * at.dot(g.Gamma.cwiseProduct(at));
+          V[k] = 0.5 * s.dot(H * s) + 0.5 * ie.dot(KPie) + 0.5 * at.dot(g.Gamma.cwiseProduct(at));
         }
         double maxInc = 0;
         for (Eigen::Index k = 1; k < N; ++k) maxInc = std::max(maxInc, V[k] - V[k - 1]);
-        j["lyapunov"] = {{"function", "V = 1/2 s'Hs + 1/2 (q_r-q)'KP(q_r-q) + 1/2 (alpha-alpha_hat)'Gamma(alpha-alpha_hat) (7.28)"},
+        j["lyapunov"] = {{"function", joint ? "V = 1/2 s'Hs + 1/2 (q_r-q)'KP(q_r-q) + 1/2 (alpha-alpha_hat)'Gamma(alpha-alpha_hat) (7.28)"
+                                             : "V = 1/2 s'Hs + 1/2 (alpha-alpha_hat)'Gamma(alpha-alpha_hat), s = J^-1 xd_r - qd (7.28), (7.50)"},
                          {"initial", V[0]}, {"final", V[N - 1]}, {"max_increase", maxInc},
                          {"nonincreasing", maxInc <= 1e-9 * std::max(1.0, V[0])}};
-        j["estimates"] = {{"initial", toJson(VecX(sig.row(0).segment(2 * n, alpha.size()).transpose()))},
-                          {"final", toJson(VecX(sig.row(N - 1).segment(2 * n, alpha.size()).transpose()))},
+        j["estimates"] = {{"initial", toJson(VecX(sig.row(0).segment(th, alpha.size()).transpose()))},
+                          {"final", toJson(VecX(sig.row(N - 1).segment(th, alpha.size()).transpose()))},
                           {"true", toJson(alpha)}};
         MatX wide(N, sig.cols() + 1);  // V is logged beside the signals
         wide << sig, V;
@@ -636,7 +662,7 @@ ProblemKind controlSimulateKind() {
       if (!env.empty())
         for (const char* s : {"fx", "fy", "fz"}) t.header.push_back(s);
       for (const auto& s : signalNames) t.header.push_back(s);
-      if (type == "slotine_li_joint") t.header.push_back("V");
+      if (slotine) t.header.push_back("V");
       t.rows.resize(N, static_cast<Eigen::Index>(t.header.size()));
       t.rows.col(0) = log.t;
       Eigen::Index c = 1;

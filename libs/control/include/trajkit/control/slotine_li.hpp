@@ -38,6 +38,17 @@ struct RegressorScratch {
 void slotineLiRegressor(const Robot& robot, const VecX& q, const VecX& qd, const VecX& zd, const VecX& zdd,
                         DynamicsWorkspace& ws, RegressorScratch& scratch, MatX& Y, const DynamicsOptions& terms = {});
 
+/// The checks shared by both forms: KD (n, > 0), Gamma (p, > 0), k and phi (n, >= 0, optional),
+/// and phi present when dead_zone. BadInput "<who>: ...".
+void requireSlotineLiGains(const SlotineLiGains& g, int n, int p, const char* who);
+
+/// The part of the law shared by the joint (7.38d), (7.39) and Cartesian (7.50c)–(7.50d) forms,
+/// given Y(q, q̇, q̇_r, q̈_r) and s = q̇_r − q̇:
+///   τ = Y α̂ + (p + K_D s) [+ (k_i sat(s_i/φ_i))_i],  rate = α̂̇ = Γ⁻¹ Yᵀ s_Δ  (7.42b), (7.46)
+/// with p = K_P(q_r − q) in joint space and 0 in Cartesian coordinates (K̃_P = 0).
+void slotineLiLaw(const MatX& Y, const VecX& theta, const VecX& s, const VecX& p, const SlotineLiGains& g,
+                  VecX& tau, VecX& sD, VecX& rate);
+
 class SlotineLiJoint final : public Controller {
  public:
   /// `model` supplies the structure (and α̂(0) = dynamicParameters(model)).
@@ -60,7 +71,7 @@ class SlotineLiJoint final : public Controller {
   VecX theta0_, theta_, rate_;
   MatX Y_;
   RegressorScratch scratch_;
-  VecX qa_, qda_, qdda_, e_, integral_, qdr_, qddr_, s_, sD_;
+  VecX qa_, qda_, qdda_, e_, integral_, qdr_, qddr_, s_, sD_, p_;
   double t_prev_ = 0;
   bool started_ = false;
 };

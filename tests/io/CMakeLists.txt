@@ -1,4 +1,4 @@
-trajkit_add_test(io_tests SOURCES test_robot_file.cpp test_yaml_value.cpp LIBS trajkit::io_model)
+trajkit_add_test(io_tests SOURCES test_robot_file.cpp test_yaml_value.cpp LIBS trajkit::io_model LABELS io)
 # URDF import/export through kinematics and dynamics.
 if(TARGET trajkit_dynamics)
   trajkit_add_test(urdf_tests SOURCES test_urdf.cpp LIBS trajkit::io_model trajkit::dynamics LABELS io)

@@ -6,21 +6,14 @@
 
 #include "trajkit/core/error.hpp"
 #include "trajkit/optimize/geometric_path.hpp"
+#include "topp_cases.hpp"
 
 using namespace trajkit;
 using namespace trajkit::optimize;
 
 namespace {
 
-MatX issueWaypoints() {
-  MatX w(5, 6);
-  w << 0, 0, 0, 0, 0, 0,
-       0.5, -0.4, 0.8, 0.3, -0.6, 0.2,
-       1.0, 0.2, 0.3, -0.5, 0.4, 0.9,
-       0.4, 0.7, -0.6, 0.8, 0.1, -0.3,
-       -0.2, 0.3, 0.5, 0, -0.4, 0.6;
-  return w;
-}
+MatX issueWaypoints() { return topp_cases::issueSplineWaypoints(); }
 
 /// q′ and q″ of `path` against central differences of q and q′ (step 1e-6).
 void expectDerivatives(const GeometricPath& path, double s, double tol) {

@@ -111,14 +111,18 @@ inline Case puma(std::shared_ptr<GeometricPath> path) {
 /// P1 of §O8.2: the straight line q_A → q_B.
 /// The issue's clamped 6-DOF spline (knots s = 0..4), |q̇| ≤ (2, 2, 2.5, 3, 3, 4),
 /// |q̈| ≤ (5, 5, 6, 8, 8, 10), rest to rest: the benchmark case against TOPP-RA.
-inline Case issueSpline() {
-  Case c;
+inline MatX issueSplineWaypoints() {
   MatX w(5, 6);
   w << 0, 0, 0, 0, 0, 0,
        0.5, -0.4, 0.8, 0.3, -0.6, 0.2,
        1.0, 0.2, 0.3, -0.5, 0.4, 0.9,
        0.4, 0.7, -0.6, 0.8, 0.1, -0.3,
        -0.2, 0.3, 0.5, 0, -0.4, 0.6;
+  return w;
+}
+inline Case issueSpline() {
+  Case c;
+  const MatX w = issueSplineWaypoints();
   c.path = std::make_shared<CubicSplinePath>(w, std::vector<double>{0, 1, 2, 3, 4}, SplineBc::Clamped);
   c.problem.path = c.path.get();
   c.problem.limits.qd_max = vec({2, 2, 2.5, 3, 3, 4});

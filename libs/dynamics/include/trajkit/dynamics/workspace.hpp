@@ -51,7 +51,9 @@ struct DynamicsWorkspaceT {
     f.resize(un); nn.resize(un); cm.resize(un); ch.resize(un); cI.resize(un);
     H.resize(n, n); tau.resize(n); rhs.resize(n); tmp1.resize(n); tmp2.resize(n);
     zero = VecXT<S>::Constant(n, S(0));
-    llt = Eigen::LLT<MatXT<S>>(n);
+    // Sized by a factorisation, not by assigning LLT(n): Eigen 3.4's LLT(n) leaves its info
+    // field uninitialised, and the assignment reads it (UBSan: invalid enum load).
+    llt.compute(MatXT<S>::Identity(n, n));
   }
 
   int dof = -1;

@@ -5,7 +5,7 @@
 # orientation errors at q_N are below 1e-8 m / rad.
 kind: optimize.trajectory
 robot: puma560
-model: {gravity: true, armature: true, friction: none}
+model: {gravity: true, armature: full, friction: none}
 limits:
   q_min: null
   q_max: null

@@ -163,15 +163,47 @@ TEST(InverseDynamicsJacobian, ChunkingDoesNotChangeTheJacobian) {  // T-O4
   }
   // The 6-DOF Puma needs 18 directions: one Jet<18> pass, or three Jet<6> passes.
   const Robot puma = loadRobot("puma560");
-  InverseDynamicsJacobian a(puma, DynamicsOptions{}), b(puma, DynamicsOptions{}, 6);
+  InverseDynamicsJacobian a(puma, DynamicsOptions{}, 18), b(puma, DynamicsOptions{}, 6);
   EXPECT_EQ(a.jetSize(), 18);
-      EXPECT_EQ(a.passes(), 1);
+  EXPECT_EQ(a.passes(), 1);
   EXPECT_EQ(b.passes(), 3);
   const double pq[6] = {0.1, -0.5, 0.3, 0.2, -0.4, 0.6}, pv[6] = {1, -1, 0.5, 2, -2, 1}, pa[6] = {3, 2, -1, 0, 1, -2};
   std::vector<double> da(108), db(108), ta(6), tb(6);
   a.evaluate(pq, pv, pa, ta.data(), da.data());
   b.evaluate(pq, pv, pa, tb.data(), db.data());
   for (int k = 0; k < 108; ++k) EXPECT_NEAR(da[static_cast<std::size_t>(k)], db[static_cast<std::size_t>(k)], 1e-12);
+}
+
+// The default (analytic, rneaDerivatives) derivatives equal the Jet derivatives to 1e-10, for
+// the ID form τ = ID(q, q̇, q̈) and the FD form q̈ = FD(q, q̇, τ), on the Puma 560 (friction,
+// the three armature models) and REF-ARM2, at states with q̇ ≠ 0 (Coulomb sign fixed).
+TEST(InverseDynamicsJacobian, AnalyticEqualsJets) {
+  const DynamicsOptions options[] = {{true, Armature::full, true}, {true, Armature::reflected, true},
+                                     {true, Armature::none, false}, {false, Armature::full, true}};
+  std::mt19937 rng(909);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int compared = 0;
+  for (const char* name : {"puma560", "ref_arm2"}) {
+    const Robot robot = loadRobot(name);
+    const int n = robot.dof(), w = 3 * n;
+    for (const DynamicsOptions& o : options)
+      for (bool forward : {false, true}) {
+        InverseDynamicsJacobian analytic(robot, o, 0, forward), jets(robot, o, 21, forward);
+        EXPECT_EQ(analytic.jetSize(), 0);
+        for (int trial = 0; trial < 3; ++trial) {
+          std::vector<double> q(n), qd(n), x(n), ta(n), tj(n), da(n * w), dj(n * w);
+          for (int i = 0; i < n; ++i) q[i] = 2 * u(rng), qd[i] = (u(rng) > 0 ? 1 : -1) * (0.2 + std::abs(u(rng))), x[i] = 3 * u(rng);
+          analytic.evaluate(q.data(), qd.data(), x.data(), ta.data(), da.data());
+          jets.evaluate(q.data(), qd.data(), x.data(), tj.data(), dj.data());
+          double scale = 1;
+          for (double v : dj) scale = std::max(scale, std::abs(v));
+          for (int i = 0; i < n; ++i) EXPECT_NEAR(ta[i], tj[i], 1e-12 * (1 + std::abs(tj[i])));
+          for (int k = 0; k < n * w; ++k) EXPECT_NEAR(da[k], dj[k], 1e-10 * scale) << name << " entry " << k;
+          ++compared;
+        }
+      }
+  }
+  EXPECT_EQ(compared, 2 * 4 * 2 * 3);
 }
 
 TEST(CollocationFunctions, DefectsVanishOnExactTrajectories) {  // T-O5 (cubic for LA and HS)

@@ -1,8 +1,8 @@
 #pragma once
-// Exact derivatives of the inverse dynamics from ceres::Jet (spec/70 §O1, §O2.9), using the
-// Jet sizes libs/dynamics instantiates (6, 12, 18, 21): the 3n directions (q, q̇, q̈) go into
-// the smallest instantiated size ≥ 3n, or into ⌈3n/21⌉ passes of Jet<21> beyond 7 joints.
-// Ceres stays out of this header (the Jet code lives in src/).
+// Exact derivatives of the inverse (or forward) dynamics (spec/70 §O1, §O2.9): by default the
+// analytic rneaDerivatives of libs/dynamics; on request from ceres::Jet passes on the Jet sizes
+// libs/dynamics instantiates (6, 12, 18, 21), the 3n directions (q, q̇, q̈) chunked into
+// ⌈3n/K⌉ passes. Ceres stays out of this header (the Jet code lives in src/).
 #include <memory>
 
 #include "trajkit/core/types.hpp"
@@ -15,8 +15,9 @@ namespace trajkit::optimize {
 /// Holds the workspaces; one instance per thread. The robot must outlive it.
 class InverseDynamicsJacobian {
  public:
-  /// `jet_size` 0 chooses automatically; 6, 12, 18 or 21 forces that size (chunked passes),
-  /// for tests (T-O4: any chunking gives the same Jacobian). `forward`: the same for the
+  /// `jet_size` 0 (default): analytic derivatives (rneaDerivatives, about 10× faster than the
+  /// Jets); 6, 12, 18 or 21: ceres::Jet passes of that size (chunked), for tests (T-O4: any
+  /// chunking, and the analytic form, give the same Jacobian). `forward`: the same for the
   /// forward dynamics q̈ = FD(q, q̇, τ) (§O2.4 FD form): the third argument is τ, the output q̈.
   InverseDynamicsJacobian(const Robot& robot, const DynamicsOptions& options, int jet_size = 0, bool forward = false);
   ~InverseDynamicsJacobian();
@@ -28,8 +29,8 @@ class InverseDynamicsJacobian {
   /// tau only, in double.
   void value(const double* q, const double* qd, const double* qdd, double* tau);
 
-  int jetSize() const;
-  int passes() const;  ///< Jet passes per evaluate()
+  int jetSize() const;  ///< 0 for the analytic derivatives
+  int passes() const;   ///< Jet passes per evaluate() (1 for the analytic derivatives)
 
  private:
   struct Impl;

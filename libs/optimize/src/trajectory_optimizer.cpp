@@ -11,6 +11,7 @@
 #include "trajkit/core/error.hpp"
 #include "trajkit/dynamics/rnea.hpp"
 #include "trajkit/optimize/collocation_functions.hpp"
+#include "trajkit/optimize/collocation_hessian.hpp"
 
 namespace trajkit::optimize {
 
@@ -93,8 +94,8 @@ std::string num(double v, int precision = 6) {
 class CollocationNlp final : public SparseNlp {
  public:
   CollocationNlp(const CollocationProblem& p, const Transcription& tr, CollocationFunctions& fn, const TimeLayout& tl,
-                 std::vector<double> start, std::vector<FrameTarget> targets)
-      : p_(p), tr_(tr), fn_(fn), tl_(tl), start_(std::move(start)), targets_(std::move(targets)) {}
+                 std::vector<double> start, std::vector<FrameTarget> targets, CollocationHessian* hessian)
+      : p_(p), tr_(tr), fn_(fn), tl_(tl), start_(std::move(start)), targets_(std::move(targets)), hessian_(hessian) {}
 
   int numVariables() const override { return tr_.numVariables(); }
   int numConstraints() const override { return tr_.numConstraints(); }
@@ -173,6 +174,16 @@ class CollocationNlp final : public SparseNlp {
     fn_.jacobian(x, v);
     return true;
   }
+  bool hasExactHessian() const override { return hessian_ != nullptr; }
+  int hessianNonzeros() const override { return hessian_ ? hessian_->nonzeros() : 0; }
+  void hessianStructure(int* r, int* c) const override {
+    std::copy(hessian_->rows().begin(), hessian_->rows().end(), r);
+    std::copy(hessian_->cols().begin(), hessian_->cols().end(), c);
+  }
+  bool hessianValues(const double* x, bool, double sigma, const double* lambda, bool, double* v) override {
+    hessian_->values(x, sigma, lambda, v);
+    return true;
+  }
   // L-BFGS in the space of the nonlinear variables (§O2.10): q, qd, qdd, the free T_φ, and tau
   // only when the objective is nonlinear in it.
   std::optional<std::vector<int>> nonlinearVariables() const override {
@@ -193,6 +204,7 @@ class CollocationNlp final : public SparseNlp {
   const TimeLayout& tl_;
   std::vector<double> start_;
   std::vector<FrameTarget> targets_;
+  CollocationHessian* hessian_;
 };
 
 /// Times of every point for phase durations T_φ.
@@ -273,9 +285,6 @@ CollocationResult solveTrajectory(const CollocationProblem& p, const SolverOptio
                                   const InitialGuess& guess_in, ProgressSink* progress) {
   if (!p.robot) throwBadInput("solveTrajectory: no robot");
   const int n = p.dof();
-  if (options.hessian == Hessian::Exact)
-    throwBadInput("solver.hessian: exact second derivatives are not implemented for collocation; "
-                  "expected limited_memory or auto");
   InitialGuess guess = guess_in;
   if (p.time.fixed && std::abs(guess.duration() - p.time.T) > 1e-12 * p.time.T) guess = withDuration(guess, p.time.T);
   if (static_cast<int>(guess.phase_durations.size()) != p.numPhases())
@@ -331,14 +340,19 @@ CollocationResult solveTrajectory(const CollocationProblem& p, const SolverOptio
     }
   }
 
-  CollocationNlp nlp(p, tr, fn, tl, z, targets);
+  // §O2.10 rule: hessian auto = exact when the objective has no time term and the exact Hessian
+  // covers the transcription (ID form, joint-space goal and vias), else limited-memory.
+  const bool supported = CollocationHessian::supports(tr);
+  const bool exact = options.hessian == Hessian::Exact || (options.hessian == Hessian::Auto && p.objective.time == 0 && supported);
+  std::optional<CollocationHessian> hessian;
+  if (exact) hessian.emplace(tr, *p.robot, p.dynamics, p.objective, scales);  // throws BadInput when unsupported
+  CollocationNlp nlp(p, tr, fn, tl, z, targets, hessian ? &*hessian : nullptr);
   SolverOptions o = options;
-  o.hessian = Hessian::LimitedMemory;
-  // hessian: auto with no time term would be the exact Hessian (§O2.10), which collocation
-  // does not provide yet; a longer L-BFGS memory stands in: with the default 6, the pure
-  // quadratic jerk problems of R-J1 ended "acceptable" or in restoration failure, with 30
-  // optimal in 28–35 iterations [measured here].
-  if (options.hessian == Hessian::Auto && p.objective.time == 0)
+  o.hessian = exact ? Hessian::Exact : Hessian::LimitedMemory;
+  // Without a time term but outside the exact Hessian's scope, a longer L-BFGS memory: with the
+  // default 6, the pure quadratic jerk problems of R-J1 ended "acceptable" or in restoration
+  // failure, with 30 optimal in 28–35 iterations [measured here].
+  if (options.hessian == Hessian::Auto && p.objective.time == 0 && !exact)
     o.limited_memory_max_history = std::max(o.limited_memory_max_history, 30);
   CollocationResult r;
   r.summary = solveNlp(nlp, o, progress);
@@ -349,7 +363,8 @@ CollocationResult solveTrajectory(const CollocationProblem& p, const SolverOptio
   r.guess_duration = guess.duration();
   r.guess_time_scale = guess.time_scale;
   r.transcription = {tr.numIntervals(), tr.numPoints(), tr.numVariables(), tr.numConstraints(),
-                     tr.jacobianNonzeros(), 0, tr.structureHash()};
+                     tr.jacobianNonzeros(), hessian ? hessian->nonzeros() : 0, tr.structureHash()};
+  r.exact_hessian = exact;
   const std::vector<double>& x = r.summary.solution.x;
   if (x.size() != static_cast<std::size_t>(tr.numVariables())) return r;  // Ipopt never ran
 

@@ -322,8 +322,16 @@ Setup parse(const Value& root, const ProblemContext& context) {
     }
     if (auto x = so->find("max_cpu_time")) o.max_cpu_time = x->positive();
     if (auto x = so->find("wall_time"); x && !isNull(*x)) o.wall_time = x->positive();
-    // exact second derivatives are not implemented for collocation: auto is L-BFGS.
-    if (auto x = so->find("hessian")) o.hessian = x->choice({"auto", "limited_memory"}) == "auto" ? Hessian::Auto : Hessian::LimitedMemory;
+    // §O2.10: auto = exact without a time term when the exact Hessian covers the problem (ID
+    // form, joint-space goal and vias), else limited-memory; exact outside that scope is an error.
+    if (auto x = so->find("hessian")) {
+      const std::string h = x->choice({"auto", "limited_memory", "exact"});
+      o.hessian = h == "exact" ? Hessian::Exact : h == "auto" ? Hessian::Auto : Hessian::LimitedMemory;
+      bool frames = p.goal.frame.has_value();
+      for (const Via& v : p.vias) frames = frames || v.frame.has_value();
+      if (o.hessian == Hessian::Exact && (p.form == DynamicsForm::Forward || frames))
+        x->fail("the exact Hessian covers dynamics: inverse with joint-space goal and vias only; expected limited_memory or auto");
+    }
     if (auto x = so->find("mu_strategy")) o.mu_strategy = x->choice({"adaptive", "monotone"}) == "monotone" ? MuStrategy::Monotone : MuStrategy::Adaptive;
     if (auto x = so->find("linear_solver"))
       if (x->string() != "mumps")
@@ -332,7 +340,8 @@ Setup parse(const Value& root, const ProblemContext& context) {
     if (auto x = so->find("derivative_test")) {
       const std::string d = x->choice({"none", "first_order", "second_order"});
       o.derivative_test = d == "first_order" ? DerivativeTest::FirstOrder : d == "second_order" ? DerivativeTest::SecondOrder : DerivativeTest::None;
-      if (o.derivative_test == DerivativeTest::SecondOrder) x->fail("second_order needs exact second derivatives, which collocation does not provide; expected none or first_order");
+      if (o.derivative_test == DerivativeTest::SecondOrder && o.hessian != Hessian::Exact)
+        x->fail("second_order needs the exact Hessian (solver.hessian: exact); expected none or first_order");
     }
     if (auto opts = so->find("options")) {
       if (!opts->isMap() && !isNull(*opts)) opts->fail("expected a map of Ipopt option names to values");
@@ -462,7 +471,7 @@ void writeResult(const Setup& s, const CollocationProblem& p, const CollocationR
                  {"final", {{"constraint_violation", sm.constraint_violation}, {"dual_infeasibility", sm.dual_infeasibility},
                             {"complementarity", sm.complementarity}, {"kkt_error", sm.kkt_error}}},
                  {"options", {{"tol", s.solver.tol}, {"constr_viol_tol", s.solver.constr_viol_tol}, {"max_iter", s.solver.max_iter},
-                              {"hessian_approximation", "limited-memory"},
+                              {"hessian_approximation", r.exact_hessian ? "exact" : "limited-memory"},
                               {"mu_strategy", s.solver.mu_strategy == MuStrategy::Adaptive ? "adaptive" : "monotone"}}},
                  {"history", history}};
   j["timings"]["solve_wall_s"] = sm.wall_time;

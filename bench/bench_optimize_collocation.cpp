@@ -1,7 +1,8 @@
 // spec/70 §O8.1 case C1: Puma 560 minimum time with torque and velocity limits, trapezoidal
 // collocation, ID form with torque variables, ρ_τ = 1e-2 (normalised), L-BFGS, the planner's
-// initial guess with Hollerbach scaling; N = 50, 100, 200. Reported per run: wall time of the
-// solve (the benchmark time), Ipopt iterations, time per Jacobian evaluation, the optimum T.
+// initial guess with Hollerbach scaling; N = 50, 100, 200; and case C4, the same with the exact
+// Hessian. Reported per run: wall time of the solve (the benchmark time), Ipopt's CPU time,
+// iterations, time per Jacobian evaluation, the optimum T.
 // The answer is checked against §O7 R-M1 first (see the tolerance below): a fast wrong answer fails.
 #include <benchmark/benchmark.h>
 
@@ -39,17 +40,21 @@ CollocationProblem pumaC1(const Robot& robot, int N) {
 
 double expectedT(int N) { return N == 50 ? 0.8001954 : N == 100 ? 0.7995960 : 0.7994033; }
 
-void BM_PumaMinTimeC1(benchmark::State& state) {
+// `hessian`: Hessian::LimitedMemory (C1) or Hessian::Exact (C4, which may end "acceptable":
+// spec/70 §O2.10 measured that for minimum time too; the counter `optimal` says which).
+void pumaMinTime(benchmark::State& state, Hessian hessian) {
   const int N = static_cast<int>(state.range(0));
   const Robot robot = loadRobot("puma560");
   const CollocationProblem p = pumaC1(robot, N);
   checkWellPosed(p);
   InitialGuess g = fromPlanner(p, BlendKind::Quartic);
   g = scaleTime(g, hollerbachScale(robot, p.dynamics, g, p.limits));
+  SolverOptions options;
+  options.hessian = hessian;
   SolveSummary summary;
   double T = 0;
   for (auto _ : state) {
-    const CollocationResult r = solveTrajectory(p, SolverOptions{}, g);
+    const CollocationResult r = solveTrajectory(p, options, g);
     summary = r.summary;
     T = r.phase_durations.empty() ? 0.0 : r.phase_durations[0];
     benchmark::DoNotOptimize(T);
@@ -57,7 +62,8 @@ void BM_PumaMinTimeC1(benchmark::State& state) {
   // trajkit's Puma 560 includes the rotors' gyroscopic terms; the spec's prototype values
   // (expectedT) differ from trajkit's by up to 6e-5 relative at ρ = 1e-2 (measured), so the
   // check is 1e-3 relative: it catches a wrong optimum, not the model difference.
-  if (summary.status != Status::Optimal || std::abs(T - expectedT(N)) > 1e-3 * expectedT(N)) {
+  const bool converged = summary.status == Status::Optimal || (hessian == Hessian::Exact && summary.status == Status::Acceptable);
+  if (!converged || std::abs(T - expectedT(N)) > 1e-3 * expectedT(N)) {
     state.SkipWithError("wrong answer");
     std::fprintf(stderr, "N = %d: status %s, T = %.9f (expected %.7f)\n", N, std::string(name(summary.status)).c_str(), T,
                  expectedT(N));
@@ -68,8 +74,14 @@ void BM_PumaMinTimeC1(benchmark::State& state) {
   state.counters["jac_evals"] = summary.evals.jac_g;
   state.counters["jac_eval_us"] = 1e6 * summary.jac_time / std::max(1, summary.evals.jac_g);
   state.counters["eval_share"] = summary.eval_time / summary.wall_time;
+  state.counters["ipopt_cpu_s"] = summary.cpu_time;
+  state.counters["optimal"] = summary.status == Status::Optimal ? 1 : 0;
 }
+
+void BM_PumaMinTimeC1(benchmark::State& state) { pumaMinTime(state, Hessian::LimitedMemory); }
+void BM_PumaMinTimeC4(benchmark::State& state) { pumaMinTime(state, Hessian::Exact); }
 BENCHMARK(BM_PumaMinTimeC1)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PumaMinTimeC4)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

@@ -292,7 +292,8 @@ SolveSummary solveNlp(SparseNlp& nlp, const SolverOptions& options, ProgressSink
                     "mu_strategy, mu_init, mu_oracle, nlp_scaling_method, nlp_scaling_max_gradient, "
                     "bound_relax_factor, bound_push, bound_frac, limited_memory_*, warm_start_*, "
                     "derivative_test, derivative_test_tol, print_frequency_iter, honor_original_bounds, "
-                    "fixed_variable_treatment, jac_c_constant, jac_d_constant");
+                    "fixed_variable_treatment, jac_c_constant, jac_d_constant, mumps_permuting_scaling, mumps_scaling, "
+                    "mumps_pivtol");
   if (options.hessian == Hessian::Exact && !nlp.hasExactHessian())
     throwBadInput("solver.hessian: exact second derivatives are not available for this problem; "
                   "expected limited_memory or auto");

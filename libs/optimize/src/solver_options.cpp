@@ -13,7 +13,7 @@ using Entry = std::pair<std::string_view, OptionType>;
 constexpr OptionType I = OptionType::Integer, N = OptionType::Number, S = OptionType::String;
 
 // Names as registered by Ipopt 3.11.9 (print_options_documentation yes), with their types.
-constexpr std::array<Entry, 40> kWhitelist{{
+constexpr std::array<Entry, 43> kWhitelist{{
     {"tol", N}, {"constr_viol_tol", N}, {"max_iter", I}, {"max_cpu_time", N},
     {"acceptable_tol", N}, {"acceptable_iter", I}, {"acceptable_constr_viol_tol", N},
     {"acceptable_dual_inf_tol", N}, {"acceptable_compl_inf_tol", N}, {"acceptable_obj_change_tol", N},
@@ -28,6 +28,7 @@ constexpr std::array<Entry, 40> kWhitelist{{
     {"warm_start_init_point", S}, {"warm_start_bound_push", N}, {"warm_start_bound_frac", N},
     {"warm_start_slack_bound_push", N}, {"warm_start_slack_bound_frac", N},
     {"warm_start_mult_bound_push", N}, {"derivative_test", S}, {"derivative_test_tol", N},
+    {"mumps_permuting_scaling", I}, {"mumps_scaling", I}, {"mumps_pivtol", N},
 }};
 
 }  // namespace

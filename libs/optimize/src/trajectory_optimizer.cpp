@@ -354,6 +354,12 @@ CollocationResult solveTrajectory(const CollocationProblem& p, const SolverOptio
   // failure, with 30 optimal in 28–35 iterations [measured here].
   if (options.hessian == Hessian::Auto && p.objective.time == 0 && !exact)
     o.limited_memory_max_history = std::max(o.limited_memory_max_history, 30);
+  // MUMPS without its scaling passes (mumps_permuting_scaling 0, mumps_scaling 0; Ipopt's own
+  // gradient-based scaling stays): the collocation KKT systems are well scaled by then, and the
+  // scaling took ~25 % of the CPU time of §O8.1 C1 at N = 100 for the same iterates to 1e-9
+  // [measured here]. A problem file's solver.options override it.
+  o.extra.try_emplace("mumps_permuting_scaling", 0);
+  o.extra.try_emplace("mumps_scaling", 0);
   CollocationResult r;
   r.summary = solveNlp(nlp, o, progress);
   r.robot = p.robot;

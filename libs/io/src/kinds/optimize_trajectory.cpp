@@ -352,7 +352,7 @@ Setup parse(const Value& root, const ProblemContext& context) {
             "acceptable_compl_inf_tol", "acceptable_obj_change_tol", "mu_init", "mu_oracle", "nlp_scaling_max_gradient",
             "bound_relax_factor", "bound_push", "bound_frac", "print_frequency_iter", "limited_memory_max_history",
             "limited_memory_update_type", "limited_memory_initialization", "limited_memory_init_val",
-            "limited_memory_max_skipping"};
+            "limited_memory_max_skipping", "mumps_permuting_scaling", "mumps_scaling", "mumps_pivtol"};
         opts->allowKeys(allowed);
         for (const std::string& option : allowed) {
           auto x = opts->find(option);

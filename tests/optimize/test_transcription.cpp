@@ -206,6 +206,32 @@ TEST(InverseDynamicsJacobian, AnalyticEqualsJets) {
   EXPECT_EQ(compared, 2 * 4 * 2 * 3);
 }
 
+// The collocation Jacobian with the analytic derivatives equals the one from Jets to 1e-10
+// (relative to its largest entry), ID and FD forms, on the Puma 560 and REF-ARM2.
+TEST(CollocationFunctions, AnalyticJacobianEqualsJetJacobian) {
+  ObjectiveWeights w;
+  w.energy = 0.5, w.reg_torque = 0.1;
+  for (const char* name : {"puma560", "ref_arm2"}) {
+    const Robot robot = loadRobot(name);
+    const int n = robot.dof();
+    const ObjectiveScales sc{VecX::Ones(n), VecX::Ones(n), VecX::Ones(n)};
+    for (DynamicsForm form : {DynamicsForm::Inverse, DynamicsForm::Forward}) {
+      const Transcription tr(n, Scheme::HermiteSimpson, {3, 2}, {true, true}, {1}, true, {}, form, true);
+      CollocationFunctions analytic(tr, robot, DynamicsOptions{}, w, sc), jets(tr, robot, DynamicsOptions{}, w, sc, 21);
+      std::mt19937 rng(5);
+      std::uniform_real_distribution<double> u(-1, 1);
+      std::vector<double> z(static_cast<std::size_t>(tr.numVariables()));
+      for (std::size_t i = 0; i < z.size(); ++i) z[i] = static_cast<int>(i) < tr.numPhases() ? 0.7 : u(rng);
+      std::vector<double> a(static_cast<std::size_t>(tr.jacobianNonzeros())), b(a.size());
+      analytic.jacobian(z.data(), a.data());
+      jets.jacobian(z.data(), b.data());
+      double scale = 1;
+      for (double v : b) scale = std::max(scale, std::abs(v));
+      for (std::size_t k = 0; k < a.size(); ++k) ASSERT_NEAR(a[k], b[k], 1e-10 * scale) << name << " entry " << k;
+    }
+  }
+}
+
 TEST(CollocationFunctions, DefectsVanishOnExactTrajectories) {  // T-O5 (cubic for LA and HS)
   const Robot robot = testing::doubleIntegrator();
   for (Scheme s : {Scheme::LinearAcceleration, Scheme::HermiteSimpson}) {

@@ -1,5 +1,5 @@
 # exit: 1
-# error: trajkit: numerical failure: infeasible: no trajectory satisfies the constraints: most violated at the returned point: defect joint 1 at t ≈ 0.9 s (point 6) by 0.0475
+# error: trajkit: numerical failure: infeasible: no trajectory satisfies the constraints: most violated at the returned point: defect joint 1 at t ≈ 0.45 s (point 3) by 0.0578
 kind: optimize.trajectory
 robot:
   name: double_integrator

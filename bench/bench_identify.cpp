@@ -3,7 +3,7 @@
 //   wls           WLS (Gautier σ + weighted QR) on 10 s of 200 Hz data (12 000 x 52)
 //   nls           consistent Ceres fit, compressed residuals (mode A) on the same data
 //   nls_rows      the same with one residual per sample and joint (mode B), Huber loss, 100 iterations
-//   excitation    excitation design, one start of 100 iterations
+//   excitation    excitation design, one start of (up to) 300 iterations at K_g = 200 and 400
 // and, after the timings, the Monte Carlo accuracy of §7.6 (40 runs per level, WLS) printed
 // next to the figures the spec states.
 // Run: bench_identify --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
@@ -118,17 +118,18 @@ void BM_ExcitationOneStart(benchmark::State& state) {
   ExcitationOptions o;
   o.limits = limitsFromRobot(p.model.robot);
   o.starts = 1;
-  o.maxIterations = 100;
-  // Ipopt: 200 constraint samples (40 N_h); at spec/90's default 400 each iteration is ~8x dearer
-  // (MUMPS' ordering above ~10 000 KKT rows), about 4 min for 100 iterations.
+  o.maxIterations = 300;  // spec/90 §10: one start of 300 iterations ≤ 60 s
+  // K_g = 200 and spec/90's default 400 constraint samples; with MUMPS' automatic ordering
+  // (METIS above ~10 000 KKT rows) K_g = 400 cost ~8x more per iteration than with AMD.
   o.constraintSamples = static_cast<int>(state.range(0));
   for (auto _ : state) {
     const ExcitationResult r = optimizeExcitation(p.model, p.base, o);
     state.counters["cond"] = r.cond;
     state.counters["cond0"] = r.initialCond;
+    state.counters["iterations"] = r.starts[0].iterations;
   }
 }
-BENCHMARK(BM_ExcitationOneStart)->Arg(200)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_ExcitationOneStart)->Arg(200)->Arg(400)->Unit(benchmark::kSecond)->Iterations(1);
 
 /// §7.6 Monte Carlo: 40 runs per level, WLS, Butterworth 5 Hz periodic.
 void monteCarloReport() {

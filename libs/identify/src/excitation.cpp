@@ -479,6 +479,11 @@ ExcitationResult optimizeExcitation(const Model& model, const BaseParameterMap& 
   so.tol = o.tol;
   so.max_iter = o.maxIterations;
   so.bound_relax_factor = 0;  // the limits are hard: no relaxation of g_l, g_u
+  // The KKT matrix holds 2·3n·K_g short rows (each on one joint's 2N_h + 1 variables) over only
+  // n(2N_h + 1) variables. MUMPS' automatic ordering picks METIS above ~10 000 rows (PUMA,
+  // K_g ≥ 300) and factorises ~8x slower than with AMD, whose fill here is only the
+  // per-joint (2N_h + 1)² blocks (bench_identify: 2.3 → 0.3 s per iteration at K_g = 400).
+  so.mumps_pivot_order = 0;
   so.extra["acceptable_tol"] = o.acceptableTol;
   so.progress_every = 10;
   optimize::StderrProgress progress(so.progress_every);

@@ -247,6 +247,7 @@ void applyOptions(Ipopt::IpoptApplication& app, const SolverOptions& s, bool exa
   if (!exact) o.SetIntegerValue("limited_memory_max_history", s.limited_memory_max_history);
   o.SetStringValue("mu_strategy", s.mu_strategy == MuStrategy::Adaptive ? "adaptive" : "monotone");
   o.SetStringValue("linear_solver", s.linear_solver);
+  if (s.mumps_pivot_order >= 0) o.SetIntegerValue("mumps_pivot_order", s.mumps_pivot_order);
   o.SetStringValue("nlp_scaling_method", s.scaling == Scaling::User ? "user-scaling" : "gradient-based");
   if (s.bound_relax_factor >= 0) o.SetNumericValue("bound_relax_factor", s.bound_relax_factor);
   if (linear) {

@@ -53,6 +53,10 @@ struct SolverOptions {
   /// `linear_solver`: only "mumps" exists in Debian's Ipopt; any other value is passed on and
   /// yields Status::InvalidOption (callers validate input first).
   std::string linear_solver = "mumps";
+  /// `mumps_pivot_order` (MUMPS ICNTL(7)) when ≥ 0; −1 keeps Ipopt's 7 (automatic choice).
+  /// 0 (AMD) suits KKT systems with many short rows on few variables, where the automatic
+  /// choice switches to METIS above ~10 000 rows and factorises ~8x slower.
+  int mumps_pivot_order = -1;
   /// Whitelisted pass-through options (isWhitelistedOption); applied last, so they win.
   std::map<std::string, OptionValue> extra;
   /// Ipopt's log: print_level 0 on stdout always; when log_file is not empty, Ipopt writes

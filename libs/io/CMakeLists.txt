@@ -16,7 +16,7 @@ configure_file(${CMAKE_CURRENT_SOURCE_DIR}/src/model/catalogue_data.cpp.in
 
 add_library(trajkit_io_model STATIC
   src/model/yaml_value.cpp src/model/robot_file.cpp src/model/geometry_file.cpp ${CMAKE_CURRENT_BINARY_DIR}/catalogue_data.cpp
-  src/urdf/urdf_import.cpp src/urdf/urdf_export.cpp)
+  src/urdf/urdf_import.cpp src/urdf/urdf_geometry.cpp src/urdf/urdf_export.cpp)
 add_library(trajkit::io_model ALIAS trajkit_io_model)
 target_include_directories(trajkit_io_model PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> PRIVATE src/model)
 target_link_libraries(trajkit_io_model PUBLIC trajkit::model yaml-cpp PRIVATE trajkit_urdfdom assimp::assimp)

@@ -3,3 +3,7 @@ trajkit_add_test(io_tests SOURCES test_robot_file.cpp test_yaml_value.cpp LIBS t
 if(TARGET trajkit_dynamics)
   trajkit_add_test(urdf_tests SOURCES test_urdf.cpp LIBS trajkit::io_model trajkit::dynamics LABELS io)
 endif()
+# URDF collision geometry through the collision module (FCL).
+if(TARGET trajkit_collision)
+  trajkit_add_test(urdf_geometry_tests SOURCES test_urdf_geometry.cpp LIBS trajkit::io_model trajkit::collision fcl LABELS io)
+endif()

@@ -540,7 +540,9 @@ VecX displacementBound(const Robot& robot) {
     double reach = 0, best = 0;
     for (int j = i; j <= n; ++j) {
       const DHJoint& jj = robot.joints[j - 1];
-      if (!(j == i && ji.variable == JointVariable::Alpha)) reach += std::hypot(jj.a, jj.d);
+      // A general joint's axis passes through its own origin O_j, offset origin.p from O_{j−1}.
+      if (jj.general()) reach += j == i ? 0.0 : jj.origin.p.norm();
+      else if (!(j == i && ji.variable == JointVariable::Alpha)) reach += std::hypot(jj.a, jj.d);
       if (static_cast<int>(robot.geometry.links.size()) > j)
         for (const ShapeSpec& s : robot.geometry.links[j]) best = std::max(best, reach + s.pose.p.norm() + boundingRadius(s));
     }

@@ -27,6 +27,9 @@ Robot toGeneralJoints(const Robot& robot) {
     LinkInertia& L = out.links[i];
     L.com = post.R * robot.links[i].com + post.p;
     L.inertia = post.R * robot.links[i].inertia * post.R.transpose();
+    // and its collision shapes likewise: T_{L_i,s} = P_i · T_{K_i,s}
+    if (i + 1 < static_cast<int>(out.geometry.links.size()))
+      for (ShapeSpec& s : out.geometry.links[i + 1]) s.pose = post * s.pose;
     out.joints[i] = g;
     postPrev = post;
   }

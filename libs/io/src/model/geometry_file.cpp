@@ -105,11 +105,14 @@ ShapeSpec parseShape(const Value& v, const std::filesystem::path& directory, boo
       if (!(scale.minCoeff() > 0)) sc->fail("expected positive scale factors");
     }
     const std::filesystem::path p(file.string());
+    const std::filesystem::path resolved = p.is_absolute() ? p : directory / p;
     try {
-      s = ShapeSpec::meshShape(loadMesh(p.is_absolute() ? p : directory / p, scale), pose);
+      s = ShapeSpec::meshShape(loadMesh(resolved, scale), pose);
     } catch (const Error& e) {
       file.fail(e.message());
     }
+    s.meshFile = std::filesystem::absolute(resolved).lexically_normal().string();
+    s.meshScale = scale;
   }
   s.name = v.has("name") ? v.at("name", "").string() : defaultName;
   if (s.name.empty() || s.name.find('|') != std::string::npos) v.at("name", "").fail("expected a non-empty name without '|'");

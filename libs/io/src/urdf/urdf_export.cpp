@@ -2,10 +2,13 @@
 // than through urdfdom's exporter, which drops transmissions and rounds numbers.
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <sstream>
 
+#include "trajkit/core/error.hpp"
 #include "trajkit/io/urdf.hpp"
 #include "trajkit/model/joint_form.hpp"
+#include "urdf_internal.hpp"
 
 namespace trajkit {
 namespace {
@@ -35,16 +38,81 @@ std::string originTag(const Frame& f) {
   return "<origin xyz=\"" + triple(f.p) + "\" rpy=\"" + triple(rpy(f.R)) + "\"/>";
 }
 
-void linkTag(std::ostringstream& out, const std::string& name, const LinkInertia* L) {
-  if (!L || (L->mass == 0 && L->inertia.isZero(0))) {
+std::string xmlEscape(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+/// One URDF primitive as a <collision> and the same <visual> (so that viewers show what is checked).
+void shapeElements(std::ostringstream& out, const std::string& name, const Frame& pose, const std::string& geometry) {
+  for (const char* tag : {"collision", "visual"})
+    out << "    <" << tag << " name=\"" << xmlEscape(name) << "\">\n      " << originTag(pose) << "\n      <geometry>"
+        << geometry << "</geometry>\n    </" << tag << ">\n";
+}
+
+/// The link's collision shapes (poses in the exported link frame). URDF has no capsule: it is
+/// written as its cylinder and two end spheres (urdf_internal.hpp names them so that the import
+/// reads them back as the capsule).
+void shapeTags(std::ostringstream& out, const std::vector<ShapeSpec>& shapes, const std::function<void(const std::string&)>& warn) {
+  for (const ShapeSpec& s : shapes) {
+    switch (s.type) {
+      case ShapeType::Sphere: shapeElements(out, s.name, s.pose, "<sphere radius=\"" + num(s.radius) + "\"/>"); break;
+      case ShapeType::Box: shapeElements(out, s.name, s.pose, "<box size=\"" + triple(s.size) + "\"/>"); break;
+      case ShapeType::Cylinder:
+        shapeElements(out, s.name, s.pose, "<cylinder radius=\"" + num(s.radius) + "\" length=\"" + num(s.length) + "\"/>");
+        break;
+      case ShapeType::Capsule: {
+        warn("shape '" + s.name + "': URDF has no capsule; written as a cylinder and two end spheres ('" + s.name +
+             urdf_detail::kCapsuleCapA + "', '" + s.name + urdf_detail::kCapsuleCapB +
+             "'), which trajkit reads back as the capsule and other tools as three shapes of the same volume");
+        shapeElements(out, s.name, s.pose, "<cylinder radius=\"" + num(s.radius) + "\" length=\"" + num(s.length) + "\"/>");
+        const Vec3 half = 0.5 * s.length * s.pose.R.col(2);
+        const std::string sphere = "<sphere radius=\"" + num(s.radius) + "\"/>";
+        shapeElements(out, s.name + urdf_detail::kCapsuleCapA, Frame(s.pose.R, s.pose.p - half), sphere);
+        shapeElements(out, s.name + urdf_detail::kCapsuleCapB, Frame(s.pose.R, s.pose.p + half), sphere);
+        break;
+      }
+      case ShapeType::Mesh: {
+        if (s.meshFile.empty()) {
+          warn("shape '" + s.name + "': a mesh not read from a file has no URDF form; dropped");
+          break;
+        }
+        std::string tag = "<mesh filename=\"file://" + xmlEscape(s.meshFile) + "\"";
+        if (s.meshScale != Vec3::Ones()) tag += " scale=\"" + triple(s.meshScale) + "\"";
+        shapeElements(out, s.name, s.pose, tag + "/>");
+        break;
+      }
+      case ShapeType::Halfspace: warn("shape '" + s.name + "': a halfspace has no URDF form; dropped"); break;
+    }
+  }
+}
+
+void linkTag(std::ostringstream& out, const std::string& name, const LinkInertia* L,
+             const std::vector<ShapeSpec>* shapes = nullptr, const std::function<void(const std::string&)>& warn = {}) {
+  const bool inertial = L && !(L->mass == 0 && L->inertia.isZero(0));
+  if (!inertial && (!shapes || shapes->empty())) {
     out << "  <link name=\"" << name << "\"/>\n";
     return;
   }
-  const Mat3& I = L->inertia;
-  out << "  <link name=\"" << name << "\">\n    <inertial>\n      <origin xyz=\"" << triple(L->com)
-      << "\" rpy=\"0 0 0\"/>\n      <mass value=\"" << num(L->mass) << "\"/>\n      <inertia ixx=\"" << num(I(0, 0))
-      << "\" ixy=\"" << num(I(0, 1)) << "\" ixz=\"" << num(I(0, 2)) << "\" iyy=\"" << num(I(1, 1)) << "\" iyz=\""
-      << num(I(1, 2)) << "\" izz=\"" << num(I(2, 2)) << "\"/>\n    </inertial>\n  </link>\n";
+  out << "  <link name=\"" << name << "\">\n";
+  if (inertial) {
+    const Mat3& I = L->inertia;
+    out << "    <inertial>\n      <origin xyz=\"" << triple(L->com) << "\" rpy=\"0 0 0\"/>\n      <mass value=\""
+        << num(L->mass) << "\"/>\n      <inertia ixx=\"" << num(I(0, 0)) << "\" ixy=\"" << num(I(0, 1)) << "\" ixz=\""
+        << num(I(0, 2)) << "\" iyy=\"" << num(I(1, 1)) << "\" iyz=\"" << num(I(1, 2)) << "\" izz=\"" << num(I(2, 2))
+        << "\"/>\n    </inertial>\n";
+  }
+  if (shapes) shapeTags(out, *shapes, warn);
+  out << "  </link>\n";
 }
 
 std::string yamlVec(const Vec3& v) { return "[" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + "]"; }
@@ -53,6 +121,37 @@ std::string yamlFrame(const Frame& f) {
   std::string s = "{p: " + yamlVec(f.p) + ", R: [";
   for (int r = 0; r < 3; ++r) s += (r ? ", " : "") + yamlVec(f.R.row(r).transpose());
   return s + "]}";
+}
+
+std::string yamlString(const std::string& text) {
+  std::string s = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') s.push_back('\\');
+    s.push_back(c);
+  }
+  return s + "\"";
+}
+
+/// The robot file's `geometry: {links: [...]}` (geometry_file.hpp), one flow map per shape.
+std::string geometryText(const RobotGeometry& geometry) {
+  std::ostringstream out;
+  out << "geometry:\n  links:\n";
+  for (std::size_t i = 0; i < geometry.links.size(); ++i) {
+    if (geometry.links[i].empty()) continue;
+    out << "    - link: " << i << "\n      shapes:\n";
+    for (const ShapeSpec& s : geometry.links[i]) {
+      out << "        - {name: " << yamlString(s.name) << ", type: " << toString(s.type);
+      if (s.type == ShapeType::Box) out << ", size: " << yamlVec(s.size);
+      if (s.type == ShapeType::Sphere || s.type == ShapeType::Cylinder || s.type == ShapeType::Capsule)
+        out << ", radius: " << num(s.radius);
+      if (s.type == ShapeType::Cylinder || s.type == ShapeType::Capsule) out << ", length: " << num(s.length);
+      if (s.type == ShapeType::Mesh && s.meshFile.empty())
+        throwBadInput("shape '" + s.name + "': a mesh not read from a file cannot be written to a robot file");
+      if (s.type == ShapeType::Mesh) out << ", file: " << yamlString(s.meshFile) << ", scale: " << yamlVec(s.meshScale);
+      out << ", pose: " << yamlFrame(s.pose) << "}\n";
+    }
+  }
+  return out.str();
 }
 
 }  // namespace
@@ -68,7 +167,10 @@ std::string exportUrdf(const Robot& dhOrGeneral, UrdfWarnings* warnings) {
   out << "<?xml version=\"1.0\"?>\n<!-- " << robot.name << " written by trajkit robots --export-urdf -->\n";
   out << "<robot name=\"" << robot.name << "\">\n";
   linkTag(out, "base", nullptr);
-  linkTag(out, "link0", nullptr);
+  const auto shapesOf = [&](int i) {
+    return i < static_cast<int>(robot.geometry.links.size()) ? &robot.geometry.links[i] : nullptr;
+  };
+  linkTag(out, "link0", nullptr, shapesOf(0), warn);
   out << "  <joint name=\"base_joint\" type=\"fixed\">\n    <parent link=\"base\"/>\n    <child link=\"link0\"/>\n    "
       << originTag(robot.base) << "\n  </joint>\n";
   for (int i = 0; i < robot.dof(); ++i) {
@@ -82,7 +184,7 @@ std::string exportUrdf(const Robot& dhOrGeneral, UrdfWarnings* warnings) {
     const char* type = j.variable == JointVariable::Prismatic ? "prismatic" : bounded ? "revolute" : "continuous";
     if (j.variable == JointVariable::Prismatic && !bounded)
       warn("joint" + n + ": an unbounded prismatic joint is written with lower = upper = 0 (read back as unbounded)");
-    linkTag(out, "link" + n, &robot.links[i]);
+    linkTag(out, "link" + n, &robot.links[i], shapesOf(i + 1), warn);
     out << "  <joint name=\"joint" << n << "\" type=\"" << type << "\">\n    <parent link=\"link" << i
         << "\"/>\n    <child link=\"link" << n << "\"/>\n    " << originTag(j.origin) << "\n    <axis xyz=\""
         << triple(j.axis) << "\"/>\n    <limit";
@@ -159,6 +261,7 @@ std::string robotFileText(const Robot& robot) {
       out << ", motor: {Kt: " << num(a.Kt) << ", Ke: " << num(a.Ke) << ", R: " << num(a.R) << ", L: " << num(a.L) << "}";
     out << "}\n";
   }
+  if (!robot.geometry.empty()) out << geometryText(robot.geometry);
   return out.str();
 }
 

@@ -1,8 +1,11 @@
 // URDF → Robot (see trajkit/io/urdf.hpp). urdfdom parses the document; the transmissions,
-// which urdfdom skips, are read from the same text with TinyXML.
+// which urdfdom skips, are read from the same text with TinyXML, and so are the collision
+// shapes (urdf_geometry.cpp), for their line numbers.
 #include <cmath>
 #include <fstream>
+#include <algorithm>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include <Eigen/Geometry>
@@ -12,16 +15,20 @@
 
 #include "trajkit/core/error.hpp"
 #include "trajkit/io/urdf.hpp"
+#include "urdf_internal.hpp"
 
 namespace trajkit {
-namespace {
 
-Frame toFrame(const urdf::Pose& pose) {
+Frame urdf_detail::toFrame(const urdf::Pose& pose) {
   double x, y, z, w;
   pose.rotation.getQuaternion(x, y, z, w);
   return Frame(Eigen::Quaterniond(w, x, y, z).normalized().toRotationMatrix(),
                Vec3(pose.position.x, pose.position.y, pose.position.z));
 }
+
+namespace {
+
+using urdf_detail::toFrame;
 
 /// Link inertia in the link frame from URDF's inertial (origin, mass, inertia about the centre
 /// of mass in the inertial frame's axes): I_link = A I Aᵀ.
@@ -100,6 +107,18 @@ std::vector<std::string> leavesBelow(const urdf::Link& link) {
   return out;
 }
 
+/// Shape names unique over the robot and free of '|' (the pair separator, spec/80 §S2.5):
+/// a repeated name gets the suffix _2, _3, ...
+void uniqueShapeNames(RobotGeometry& geometry) {
+  std::set<std::string> used;
+  for (auto& link : geometry.links)
+    for (ShapeSpec& s : link) {
+      std::replace(s.name.begin(), s.name.end(), '|', '_');
+      const std::string stem = s.name;
+      for (int k = 2; !used.insert(s.name).second; ++k) s.name = stem + "_" + std::to_string(k);
+    }
+}
+
 std::string joinNames(const std::vector<std::string>& names) {
   std::string s;
   for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
@@ -114,6 +133,8 @@ Robot importUrdfText(const std::string& xml, const std::string& file, const Urdf
     if (warnings) warnings->push_back(w);
   };
   const std::string where = file.empty() ? std::string("URDF") : file;
+  // First, so that bad geometry is reported at its line (urdfdom would only say "could not parse").
+  const std::map<std::string, std::vector<ShapeSpec>> collisions = urdf_detail::readCollisions(xml, file);
   urdf::ModelInterfaceSharedPtr model;
   std::vector<std::string> parserErrors;
   {
@@ -158,11 +179,27 @@ Robot importUrdfText(const std::string& xml, const std::string& file, const Urdf
   robot.name = model->getName();
   robot.description = "URDF " + robot.name + " (" + baseName + " -> " + tipName + ")";
   Frame pending;  // fixed joints since the last moving joint's frame (or since base_link)
+  // Collision shapes: a URDF link's frame is K_i · pending in the trajkit link i it joins
+  // (i = 0 before the first moving joint; for a moving joint's child, K_i itself: the joint frame
+  // of the general form), so a shape's pose in K_i is pending · T_{URDF link, s}.
+  std::vector<std::vector<ShapeSpec>> shapes(1);
+  auto attachShapes = [&](const std::string& urdfLink) {
+    if (auto it = collisions.find(urdfLink); it != collisions.end())
+      for (ShapeSpec s : it->second) {
+        s.pose = pending * s.pose;
+        if (s.name.empty()) s.name = urdfLink;
+        shapes.back().push_back(std::move(s));
+      }
+  };
+  std::vector<std::string> chainLinks{baseName};
+  attachShapes(baseName);
   for (const urdf::JointConstSharedPtr& j : path) {
     const Frame origin = toFrame(j->parent_to_joint_origin_transform);
     const urdf::LinkConstSharedPtr child = model->getLink(j->child_link_name);
+    chainLinks.push_back(child->name);
     if (j->type == urdf::Joint::FIXED) {
       pending = pending * origin;
+      attachShapes(child->name);
       if (robot.dof() > 0) robot.links.back() = mergeBody(robot.links.back(), toLinkInertia(*child), pending);
       continue;
     }
@@ -196,9 +233,21 @@ Robot importUrdfText(const std::string& xml, const std::string& file, const Urdf
     robot.links.push_back(toLinkInertia(*child));
     robot.actuators.push_back(a);
     pending = Frame();
+    shapes.emplace_back();
+    attachShapes(child->name);
   }
   if (robot.dof() == 0) throwBadInput(where + ": the chain '" + baseName + "' -> '" + tipName + "' has no moving joint");
   robot.tool = pending;
+  for (const auto& [link, list] : collisions)
+    if (std::find(chainLinks.begin(), chainLinks.end(), link) == chainLinks.end())
+      warn("link '" + link + "' is not on the chain '" + baseName + "' -> '" + tipName + "'; its " +
+           std::to_string(list.size()) + " collision shape(s) are not imported");
+  int shapeCount = 0;
+  for (const auto& l : shapes) shapeCount += static_cast<int>(l.size());
+  if (shapeCount > 0) {
+    robot.geometry.links = std::move(shapes);
+    uniqueShapeNames(robot.geometry);
+  }
   try {
     validate(robot);
   } catch (const Error& e) {

@@ -11,7 +11,7 @@ namespace trajkit {
 /// (1.120), so with the general link frame L_i taken right after the motion M, K_i = L_i · P_i
 /// with P_i = T_{i−1,i}(0) for z-type and I for x-type joints, joint i's origin is P_{i−1} · T_{i−1,i}(0)
 /// (x-type) or P_{i−1} (z-type), each link's centre of mass and inertia are carried from K_i into
-/// L_i, and the tool frame becomes P_m · T_{m,E}. q means the same, so limits, actuators, base
+/// L_i (and so are its collision shapes), and the tool frame becomes P_m · T_{m,E}. q means the same, so limits, actuators, base
 /// and gravity are unchanged; ik_family is cleared (the closed forms read DH rows). Joints already
 /// in the general form are kept.
 Robot toGeneralJoints(const Robot& robot);

@@ -184,15 +184,16 @@ TEST(UrdfGeometry, MeshesRelativeToTheUrdfWithScale) {
   ASSERT_EQ(r.geometry.links.at(1).size(), 1u);
   const ShapeSpec& s = r.geometry.links[1][0];
   EXPECT_EQ(s.type, ShapeType::Mesh);
-  EXPECT_EQ(s.meshFile, (dir / "meshes/cube.obj").string());
-  EXPECT_EQ(s.meshScale, Vec3(2, 3, 4));
+  ASSERT_NE(io::meshSource(s.mesh), nullptr);
+  EXPECT_EQ(io::meshSource(s.mesh)->file, (dir / "meshes/cube.obj").string());
+  EXPECT_EQ(io::meshSource(s.mesh)->scale, Vec3(2, 3, 4));
   const auto plain = io::loadMesh(cube, Vec3::Ones());
   ASSERT_EQ(s.mesh->vertices.size(), plain->vertices.size());
   for (std::size_t k = 0; k < plain->vertices.size(); ++k)
     EXPECT_EQ(s.mesh->vertices[k], plain->vertices[k].cwiseProduct(Vec3(2, 3, 4)));
   // exported as file://<absolute path> with the scale, read back the same; and through a robot file
   const Robot back = importUrdfText(exportUrdf(r), (dir / "elsewhere/x.urdf").string());
-  EXPECT_EQ(back.geometry.links[1][0].meshFile, s.meshFile);
+  EXPECT_EQ(io::meshSource(back.geometry.links[1][0].mesh)->file, io::meshSource(s.mesh)->file);
   EXPECT_EQ(back.geometry.links[1][0].mesh->vertices, s.mesh->vertices);
   EXPECT_EQ(parseRobot(robotFileText(r), (dir / "r.yaml").string()).geometry.links[1][0].mesh->vertices, s.mesh->vertices);
 

@@ -29,6 +29,7 @@ Robot ProblemContext::robot(const Value& root) const {
     try {
       return loadUrdfRobot(path.string(), chain);
     } catch (const Error& e) {
+      if (!e.where().file.empty()) throw;  // an error inside the URDF (bad geometry): keep its line
       v.fail(e.message());
     }
   }

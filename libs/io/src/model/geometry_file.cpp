@@ -11,6 +11,20 @@
 #include "trajkit/io/yaml_value.hpp"
 
 namespace trajkit::io {
+namespace {
+
+/// The deleter of loadMesh's meshes, which also remembers their source (see meshSource).
+struct MeshSourceDeleter {
+  MeshSource source;
+  void operator()(const TriangleMesh* mesh) const { delete mesh; }
+};
+
+}  // namespace
+
+const MeshSource* meshSource(const std::shared_ptr<const TriangleMesh>& mesh) {
+  const MeshSourceDeleter* d = std::get_deleter<MeshSourceDeleter>(mesh);
+  return d ? &d->source : nullptr;
+}
 
 std::shared_ptr<const TriangleMesh> loadMesh(const std::filesystem::path& path, const Vec3& scale) {
   if (!std::filesystem::is_regular_file(path)) throwBadInput("mesh file '" + path.string() + "' does not exist");
@@ -18,7 +32,8 @@ std::shared_ptr<const TriangleMesh> loadMesh(const std::filesystem::path& path, 
   const aiScene* scene = importer.ReadFile(
       path.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices);
   if (!scene) throwBadInput("cannot read mesh file '" + path.string() + "': " + importer.GetErrorString());
-  auto mesh = std::make_shared<TriangleMesh>();
+  std::shared_ptr<TriangleMesh> mesh(
+      new TriangleMesh, MeshSourceDeleter{{std::filesystem::absolute(path).lexically_normal().string(), scale}});
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* am = scene->mMeshes[m];
     const int base = static_cast<int>(mesh->vertices.size());
@@ -111,8 +126,6 @@ ShapeSpec parseShape(const Value& v, const std::filesystem::path& directory, boo
     } catch (const Error& e) {
       file.fail(e.message());
     }
-    s.meshFile = std::filesystem::absolute(resolved).lexically_normal().string();
-    s.meshScale = scale;
   }
   s.name = v.has("name") ? v.at("name", "").string() : defaultName;
   if (s.name.empty() || s.name.find('|') != std::string::npos) v.at("name", "").fail("expected a non-empty name without '|'");

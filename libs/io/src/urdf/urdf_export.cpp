@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "trajkit/core/error.hpp"
+#include "trajkit/io/geometry_file.hpp"
 #include "trajkit/io/urdf.hpp"
 #include "trajkit/model/joint_form.hpp"
 #include "urdf_internal.hpp"
@@ -73,7 +74,7 @@ void shapeTags(std::ostringstream& out, const std::vector<ShapeSpec>& shapes, co
       case ShapeType::Capsule: {
         warn("shape '" + s.name + "': URDF has no capsule; written as a cylinder and two end spheres ('" + s.name +
              urdf_detail::kCapsuleCapA + "', '" + s.name + urdf_detail::kCapsuleCapB +
-             "'), which trajkit reads back as the capsule and other tools as three shapes of the same volume");
+             "'), which trajkit reads back as the capsule and other tools as three shapes whose union is the capsule");
         shapeElements(out, s.name, s.pose, "<cylinder radius=\"" + num(s.radius) + "\" length=\"" + num(s.length) + "\"/>");
         const Vec3 half = 0.5 * s.length * s.pose.R.col(2);
         const std::string sphere = "<sphere radius=\"" + num(s.radius) + "\"/>";
@@ -82,12 +83,13 @@ void shapeTags(std::ostringstream& out, const std::vector<ShapeSpec>& shapes, co
         break;
       }
       case ShapeType::Mesh: {
-        if (s.meshFile.empty()) {
+        const io::MeshSource* source = io::meshSource(s.mesh);
+        if (!source) {
           warn("shape '" + s.name + "': a mesh not read from a file has no URDF form; dropped");
           break;
         }
-        std::string tag = "<mesh filename=\"file://" + xmlEscape(s.meshFile) + "\"";
-        if (s.meshScale != Vec3::Ones()) tag += " scale=\"" + triple(s.meshScale) + "\"";
+        std::string tag = "<mesh filename=\"file://" + xmlEscape(source->file) + "\"";
+        if (source->scale != Vec3::Ones()) tag += " scale=\"" + triple(source->scale) + "\"";
         shapeElements(out, s.name, s.pose, tag + "/>");
         break;
       }
@@ -145,9 +147,11 @@ std::string geometryText(const RobotGeometry& geometry) {
       if (s.type == ShapeType::Sphere || s.type == ShapeType::Cylinder || s.type == ShapeType::Capsule)
         out << ", radius: " << num(s.radius);
       if (s.type == ShapeType::Cylinder || s.type == ShapeType::Capsule) out << ", length: " << num(s.length);
-      if (s.type == ShapeType::Mesh && s.meshFile.empty())
-        throwBadInput("shape '" + s.name + "': a mesh not read from a file cannot be written to a robot file");
-      if (s.type == ShapeType::Mesh) out << ", file: " << yamlString(s.meshFile) << ", scale: " << yamlVec(s.meshScale);
+      if (s.type == ShapeType::Mesh) {
+        const io::MeshSource* source = io::meshSource(s.mesh);
+        if (!source) throwBadInput("shape '" + s.name + "': a mesh not read from a file cannot be written to a robot file");
+        out << ", file: " << yamlString(source->file) << ", scale: " << yamlVec(source->scale);
+      }
       out << ", pose: " << yamlFrame(s.pose) << "}\n";
     }
   }

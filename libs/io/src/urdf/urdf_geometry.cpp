@@ -20,9 +20,21 @@ namespace fs = std::filesystem;
 struct Reader {
   std::string file;
   fs::path directory;
+  std::string link;  ///< the <link> being read, named in every message
 
   [[noreturn]] void fail(const TiXmlElement* e, const std::string& message) const {
-    throwBadInput(message, SourceLocation{file, e->Row(), e->Column(), ""});
+    std::string text = "link '";
+    text.append(link).append("': ").append(message);
+    throwBadInput(text, SourceLocation{file, e->Row(), e->Column(), ""});
+  }
+
+  /// `<box size="...">` (the element with one attribute, as written), for messages.
+  static std::string tag(const TiXmlElement* e, const char* attribute) {
+    std::string text = "<";
+    text.append(e->Value());
+    if (const char* value = attribute ? e->Attribute(attribute) : nullptr)
+      text.append(" ").append(attribute).append("=\"").append(value).append("\"");
+    return text.append(">");
   }
 
   /// Whitespace-separated numbers of an attribute; `fallback` when the attribute is absent.
@@ -30,7 +42,7 @@ struct Reader {
                               const std::vector<double>& fallback, const std::string& what) const {
     const char* text = e->Attribute(attribute);
     if (!text) {
-      if (fallback.empty()) fail(e, "<" + std::string(e->Value()) + ">: missing attribute '" + attribute + "' (" + what + ")");
+      if (fallback.empty()) fail(e, tag(e, nullptr) + ": missing attribute '" + attribute + "' (" + what + ")");
       return fallback;
     }
     std::vector<double> out;
@@ -42,14 +54,14 @@ struct Reader {
       allNumbers = allNumbers && *end == '\0' && std::isfinite(out.back());
     }
     if (!allNumbers || out.size() != count)
-      fail(e, "<" + std::string(e->Value()) + " " + attribute + "=\"" + text + "\">: expected " + what);
+      fail(e, tag(e, attribute) + ": expected " + what);
     return out;
   }
 
   std::vector<double> positive(const TiXmlElement* e, const char* attribute, std::size_t count, const std::string& what) const {
     const std::vector<double> x = numbers(e, attribute, count, {}, what);
     for (double v : x)
-      if (!(v > 0)) fail(e, "<" + std::string(e->Value()) + " " + attribute + "=\"" + e->Attribute(attribute) + "\">: expected " + what);
+      if (!(v > 0)) fail(e, tag(e, attribute) + ": expected " + what);
     return x;
   }
 
@@ -87,12 +99,11 @@ struct Reader {
     return p.is_absolute() ? p : directory / p;
   }
 
-  ShapeSpec shape(const TiXmlElement* collision, const std::string& link) const {
-    const std::string where = "link '" + link + "': ";
+  ShapeSpec shape(const TiXmlElement* collision) const {
     const TiXmlElement* geometry = collision->FirstChildElement("geometry");
-    if (!geometry) fail(collision, where + "<collision> without <geometry>");
+    if (!geometry) fail(collision, "<collision> without <geometry>");
     const TiXmlElement* g = geometry->FirstChildElement();
-    if (!g) fail(geometry, where + "<geometry> without a shape (box, cylinder, sphere or mesh)");
+    if (!g) fail(geometry, "<geometry> without a shape (box, cylinder, sphere or mesh)");
     const std::string type = g->Value();
     const Frame pose = origin(collision);
     ShapeSpec s;
@@ -106,20 +117,18 @@ struct Reader {
       s = ShapeSpec::sphere(positive(g, "radius", 1, "a positive radius in m")[0], pose);
     } else if (type == "mesh") {
       const char* filename = g->Attribute("filename");
-      if (!filename || !*filename) fail(g, where + "<mesh> without a filename");
+      if (!filename || !*filename) fail(g, "<mesh> without a filename");
       const std::vector<double> sc = numbers(g, "scale", 3, {1, 1, 1}, "three scale factors");
       const Vec3 scale(sc[0], sc[1], sc[2]);
-      if (!(scale.minCoeff() > 0)) fail(g, where + "<mesh scale=\"" + g->Attribute("scale") + "\">: expected positive scale factors");
+      if (!(scale.minCoeff() > 0)) fail(g, tag(g, "scale") + ": expected positive scale factors");
       const fs::path path = meshPath(g, filename);
       try {
         s = ShapeSpec::meshShape(io::loadMesh(path, scale), pose);
       } catch (const Error& e) {
-        fail(g, where + e.message());
+        fail(g, e.message());
       }
-      s.meshFile = fs::absolute(path).lexically_normal().string();
-      s.meshScale = scale;
     } else {
-      fail(g, where + "unknown collision shape <" + type + ">; expected box, cylinder, sphere or mesh");
+      fail(g, "unknown collision shape <" + type + ">; expected box, cylinder, sphere or mesh");
     }
     if (const char* name = collision->Attribute("name")) s.name = name;
     return s;
@@ -161,13 +170,14 @@ std::map<std::string, std::vector<ShapeSpec>> readCollisions(const std::string& 
   doc.Parse(xml.c_str());
   const TiXmlElement* robot = doc.FirstChildElement("robot");
   if (doc.Error() || !robot) return out;
-  const Reader reader{file, fs::path(file).parent_path()};
+  Reader reader{file, fs::path(file).parent_path(), ""};
   for (const TiXmlElement* link = robot->FirstChildElement("link"); link; link = link->NextSiblingElement("link")) {
     const char* name = link->Attribute("name");
     if (!name) continue;  // urdfdom reports it
+    reader.link = name;
     std::vector<ShapeSpec> shapes;
     for (const TiXmlElement* c = link->FirstChildElement("collision"); c; c = c->NextSiblingElement("collision"))
-      shapes.push_back(reader.shape(c, name));
+      shapes.push_back(reader.shape(c));
     mergeCapsules(shapes);
     if (!shapes.empty()) out[name] = std::move(shapes);
   }

@@ -17,6 +17,16 @@ class Value;
 /// missing, unreadable, empty, or has non-finite vertices or degenerate triangles.
 std::shared_ptr<const TriangleMesh> loadMesh(const std::filesystem::path& path, const Vec3& scale);
 
+/// Where a mesh of loadMesh came from (absolute file path and scale), for the writers that name
+/// it again (URDF export, robot files). Carried by the shared_ptr itself (in its deleter), so every
+/// copy of a ShapeSpec keeps it while the model's ShapeSpec stays plain data.
+struct MeshSource {
+  std::string file;
+  Vec3 scale = Vec3::Ones();
+};
+/// nullptr for a mesh that was not read by loadMesh (built in code).
+const MeshSource* meshSource(const std::shared_ptr<const TriangleMesh>& mesh);
+
 /// One shape. `directory` resolves relative mesh files; `obstacle` allows halfspaces, boxes by
 /// min/max and padding; `defaultName` is used when the map has no `name`.
 ShapeSpec parseShape(const Value& v, const std::filesystem::path& directory, bool obstacle, const std::string& defaultName);

@@ -33,8 +33,6 @@ struct ShapeSpec {
   Vec3 normal = Vec3::UnitZ();   ///< halfspace {x : n·x <= offset}, unit normal
   double offset = 0;             ///< halfspace
   std::shared_ptr<const TriangleMesh> mesh;
-  std::string meshFile;                ///< mesh read from a file: its path (written back by the URDF/robot-file writers)
-  Vec3 meshScale = Vec3::Ones();       ///< the per-axis scale applied to that file's vertices
   Frame pose;                    ///< T_{i,s} (robot) or T_{B,s} (obstacle)
   double padding = 0;            ///< inflation during planning only (obstacles), m
 

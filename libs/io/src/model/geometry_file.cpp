@@ -11,6 +11,20 @@
 #include "trajkit/io/yaml_value.hpp"
 
 namespace trajkit::io {
+namespace {
+
+/// The deleter of loadMesh's meshes, which also remembers their source (see meshSource).
+struct MeshSourceDeleter {
+  MeshSource source;
+  void operator()(const TriangleMesh* mesh) const { delete mesh; }
+};
+
+}  // namespace
+
+const MeshSource* meshSource(const std::shared_ptr<const TriangleMesh>& mesh) {
+  const MeshSourceDeleter* d = std::get_deleter<MeshSourceDeleter>(mesh);
+  return d ? &d->source : nullptr;
+}
 
 std::shared_ptr<const TriangleMesh> loadMesh(const std::filesystem::path& path, const Vec3& scale) {
   if (!std::filesystem::is_regular_file(path)) throwBadInput("mesh file '" + path.string() + "' does not exist");
@@ -18,7 +32,8 @@ std::shared_ptr<const TriangleMesh> loadMesh(const std::filesystem::path& path, 
   const aiScene* scene = importer.ReadFile(
       path.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices);
   if (!scene) throwBadInput("cannot read mesh file '" + path.string() + "': " + importer.GetErrorString());
-  auto mesh = std::make_shared<TriangleMesh>();
+  std::shared_ptr<TriangleMesh> mesh(
+      new TriangleMesh, MeshSourceDeleter{{std::filesystem::absolute(path).lexically_normal().string(), scale}});
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* am = scene->mMeshes[m];
     const int base = static_cast<int>(mesh->vertices.size());
@@ -105,8 +120,9 @@ ShapeSpec parseShape(const Value& v, const std::filesystem::path& directory, boo
       if (!(scale.minCoeff() > 0)) sc->fail("expected positive scale factors");
     }
     const std::filesystem::path p(file.string());
+    const std::filesystem::path resolved = p.is_absolute() ? p : directory / p;
     try {
-      s = ShapeSpec::meshShape(loadMesh(p.is_absolute() ? p : directory / p, scale), pose);
+      s = ShapeSpec::meshShape(loadMesh(resolved, scale), pose);
     } catch (const Error& e) {
       file.fail(e.message());
     }

@@ -160,3 +160,31 @@ TEST(GeometricPath, BadKnots) {
   same << 1, 1;
   EXPECT_THROW(makeKnots(same, KnotSpacing::Chord), Error);
 }
+
+TEST(GeometricPath, EvalManyEqualsEvalAtEveryPoint) {
+  // evalMany moves its piece index along the parameters instead of searching: the values must
+  // be eval()'s to the bit, at knots, between them, beyond the ends and out of order.
+  const MatX w = issueWaypoints();
+  const std::vector<double> knots{0, 1, 2, 3, 4};
+  const CubicSplinePath spline(w, knots, SplineBc::Clamped);
+  MatX dqs = MatX::Zero(5, 6), ddqs = MatX::Zero(5, 6);
+  dqs.row(2).setConstant(0.3);
+  ddqs.row(3).setConstant(-1.0);
+  const HermitePath hermite(knots, w, dqs, ddqs);
+  const PolylinePath polyline(w, knots);
+  const LinePath line(w.row(1).transpose(), w.row(2).transpose());
+  const std::vector<double> s{-0.5, 0, 0.3, 1, 1, 1.7, 2, 2.999999, 3, 3.5, 4, 1.2, 0.1, 4.5};
+  for (const GeometricPath* path : std::initializer_list<const GeometricPath*>{&spline, &hermite, &polyline, &line}) {
+    MatX q, dq, ddq;
+    path->evalMany(s, q, dq, ddq);
+    ASSERT_EQ(q.cols(), static_cast<Eigen::Index>(s.size()));
+    VecX a, b, c;
+    for (std::size_t k = 0; k < s.size(); ++k) {
+      path->eval(s[k], a, b, c);
+      const auto j = static_cast<Eigen::Index>(k);
+      EXPECT_EQ(q.col(j), a) << "s = " << s[k];
+      EXPECT_EQ(dq.col(j), b) << "s = " << s[k];
+      EXPECT_EQ(ddq.col(j), c) << "s = " << s[k];
+    }
+  }
+}

@@ -24,6 +24,22 @@ int pieceBefore(const std::vector<double>& s, double x) {
   return std::clamp(j, 0, static_cast<int>(s.size()) - 2);
 }
 
+/// pieceAt(s, x) for parameters visited in increasing order: moves the previous piece j forward
+/// instead of searching (a search when x went back).
+int pieceFrom(const std::vector<double>& s, double x, int j) {
+  if (x < s[j]) return pieceAt(s, x);
+  const int last = static_cast<int>(s.size()) - 2;
+  while (j < last && s[j + 1] <= x) ++j;
+  return j;
+}
+
+void resizeColumns(int n, std::size_t count, MatX& q, MatX& dq, MatX& ddq) {
+  const auto c = static_cast<Eigen::Index>(count);
+  q.resize(n, c);
+  dq.resize(n, c);
+  ddq.resize(n, c);
+}
+
 void requireKnots(const std::vector<double>& s, Eigen::Index points, const char* what) {
   if (static_cast<Eigen::Index>(s.size()) != points)
     throwBadInput(std::string(what) + ": " + std::to_string(s.size()) + " knots for " + std::to_string(points) +
@@ -45,6 +61,18 @@ void resize(int n, VecX& q, VecX& dq, VecX& ddq) {
 
 }  // namespace
 
+void GeometricPath::evalMany(std::span<const double> s, MatX& q, MatX& dq, MatX& ddq) const {
+  resizeColumns(dof(), s.size(), q, dq, ddq);
+  VecX a, b, c;
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    eval(s[k], a, b, c);
+    const auto j = static_cast<Eigen::Index>(k);
+    q.col(j) = a;
+    dq.col(j) = b;
+    ddq.col(j) = c;
+  }
+}
+
 // ---------------------------------------------------------------- line
 
 LinePath::LinePath(VecX q0, VecX q1) : q0_(std::move(q0)) {
@@ -56,6 +84,16 @@ void LinePath::eval(double s, VecX& q, VecX& dq, VecX& ddq) const {
   resize(dof(), q, dq, ddq);
   q = q0_ + s * dq_;
   dq = dq_;
+  ddq.setZero();
+}
+
+void LinePath::evalMany(std::span<const double> s, MatX& q, MatX& dq, MatX& ddq) const {
+  resizeColumns(dof(), s.size(), q, dq, ddq);
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    const auto j = static_cast<Eigen::Index>(k);
+    q.col(j) = q0_ + s[k] * dq_;
+    dq.col(j) = dq_;
+  }
   ddq.setZero();
 }
 
@@ -171,16 +209,49 @@ CubicSplinePath::CubicSplinePath(const MatX& w, std::vector<double> knots, Splin
   }
 }
 
+namespace {
+
+/// Piece j of a spline with `order` coefficients per piece (coef: order·m × n) at t = s − s_j,
+/// by Horner: q, q′, q″ of every joint into q[i], dq[i], ddq[i].
+template <int order>
+void evalPiece(const MatX& coef, int j, double t, double* q, double* dq, double* ddq) {
+  const Eigen::Index rows = coef.rows();
+  const double* c = coef.data() + static_cast<Eigen::Index>(order) * j;  // joint i's coefficients at c + i·rows
+  for (Eigen::Index i = 0; i < coef.cols(); ++i, c += rows) {
+    if constexpr (order == 4) {
+      q[i] = c[0] + t * (c[1] + t * (c[2] + t * c[3]));
+      dq[i] = c[1] + t * (2 * c[2] + 3 * t * c[3]);
+      ddq[i] = 2 * c[2] + 6 * t * c[3];
+    } else {
+      q[i] = c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * (c[4] + t * c[5]))));
+      dq[i] = c[1] + t * (2 * c[2] + t * (3 * c[3] + t * (4 * c[4] + t * 5 * c[5])));
+      ddq[i] = 2 * c[2] + t * (6 * c[3] + t * (12 * c[4] + t * 20 * c[5]));
+    }
+  }
+}
+
+template <int order>
+void evalPieces(const MatX& coef, const std::vector<double>& knots, std::span<const double> s, MatX& q, MatX& dq, MatX& ddq) {
+  const int n = static_cast<int>(coef.cols());
+  resizeColumns(n, s.size(), q, dq, ddq);
+  int j = 0;
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    j = pieceFrom(knots, s[k], j);
+    const Eigen::Index off = static_cast<Eigen::Index>(k) * n;
+    evalPiece<order>(coef, j, s[k] - knots[j], q.data() + off, dq.data() + off, ddq.data() + off);
+  }
+}
+
+}  // namespace
+
 void CubicSplinePath::eval(double s, VecX& q, VecX& dq, VecX& ddq) const {
   resize(n_, q, dq, ddq);
   const int j = pieceAt(s_, s);
-  const double t = s - s_[j];
-  const auto c0 = coef_.row(4 * j), c1 = coef_.row(4 * j + 1), c2 = coef_.row(4 * j + 2), c3 = coef_.row(4 * j + 3);
-  for (int i = 0; i < n_; ++i) {
-    q[i] = c0[i] + t * (c1[i] + t * (c2[i] + t * c3[i]));
-    dq[i] = c1[i] + t * (2 * c2[i] + 3 * t * c3[i]);
-    ddq[i] = 2 * c2[i] + 6 * t * c3[i];
-  }
+  evalPiece<4>(coef_, j, s - s_[j], q.data(), dq.data(), ddq.data());
+}
+
+void CubicSplinePath::evalMany(std::span<const double> s, MatX& q, MatX& dq, MatX& ddq) const {
+  evalPieces<4>(coef_, s_, s, q, dq, ddq);
 }
 
 // ---------------------------------------------------------------- quintic Hermite
@@ -213,14 +284,11 @@ HermitePath::HermitePath(std::vector<double> s, const MatX& q, const MatX& dq, c
 void HermitePath::eval(double s, VecX& q, VecX& dq, VecX& ddq) const {
   resize(n_, q, dq, ddq);
   const int j = pieceAt(s_, s);
-  const double t = s - s_[j];
-  for (int i = 0; i < n_; ++i) {
-    const double c0 = coef_(6 * j, i), c1 = coef_(6 * j + 1, i), c2 = coef_(6 * j + 2, i), c3 = coef_(6 * j + 3, i),
-                 c4 = coef_(6 * j + 4, i), c5 = coef_(6 * j + 5, i);
-    q[i] = c0 + t * (c1 + t * (c2 + t * (c3 + t * (c4 + t * c5))));
-    dq[i] = c1 + t * (2 * c2 + t * (3 * c3 + t * (4 * c4 + t * 5 * c5)));
-    ddq[i] = 2 * c2 + t * (6 * c3 + t * (12 * c4 + t * 20 * c5));
-  }
+  evalPiece<6>(coef_, j, s - s_[j], q.data(), dq.data(), ddq.data());
+}
+
+void HermitePath::evalMany(std::span<const double> s, MatX& q, MatX& dq, MatX& ddq) const {
+  evalPieces<6>(coef_, s_, s, q, dq, ddq);
 }
 
 std::unique_ptr<GeometricPath> sampledPath(std::vector<double> s, const MatX& q) {

@@ -1,10 +1,19 @@
 // Reachability analysis for TOPP (spec/70 §O4.6, [PP18]): the controllable sets K_k backward
-// from K_N = {b_N}, each by two 2-variable LPs over stage k's set Ω_k in (u, x) = (a_k, b_k)
+// from K_N = {b_N}, each the x-extent of stage k's polygon Ω_k in (u, x) = (a_k, b_k)
 // intersected with x + 2Δ_k u ∈ K_{k+1}; then the greedy forward pass, u_k as large as Ω_k
 // and K_{k+1} allow at x_k.
+//
+// Speed (the benchmark against TOPP-RA): the rows of a stage are generated when the
+// pass reaches it (StageRowGenerator, nothing stored per grid) and turned into lines u ≥ L_i(x),
+// u ≤ U_j(x) plus an x-interval (rows without u, e.g. at a rest point q′ = 0). The polygon's
+// x-extent is {x : g(x) ≤ 0} with g = max L_i − min U_j convex, found by Newton steps on g from
+// the end of the x-interval (extremeX) — in practice 1–3 sweeps over ~26 lines instead of the
+// general 2-variable LP. Where that finds no point (an empty or degenerate stage) the stage is
+// solved again by Seidel's LP with its tolerances (lp2d.hpp), which also names the binding limit.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <span>
 
 #include "format.hpp"
 #include "trajkit/core/error.hpp"
@@ -27,18 +36,105 @@ const Lp2Options kLp = [] {
 
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
-/// A stage row on (u, x): α b_k + β b_{k+1} with b_{k+1} = x + 2Δu is 2Δβ·u + (α + β)·x.
-struct UxRow {
-  double au, ax, lo, hi;
+/// A row on x alone (a rest point, q′ = 0): its u coefficient vanishes against the x one.
+bool xOnly(const UxRow& w) { return std::abs(w.au) <= 1e-13 * std::max(std::abs(w.au), std::abs(w.ax)); }
+
+/// Stage k as lines in the (u, x) plane: u ≥ lp[i] + lq[i]·x (i < nl), u ≤ up[j] + uq[j]·x
+/// (j < nu), xlo ≤ x ≤ xhi. Buffers sized once per solve (`capacity` rows).
+struct StageLines {
+  std::vector<double> lp, lq, up, uq;
+  int nl = 0, nu = 0;
+  double xlo = 0, xhi = 0;
+
+  explicit StageLines(int capacity) : lp(capacity + 1), lq(capacity + 1), up(capacity + 1), uq(capacity + 1) {}
+
+  /// From the stage's rows, 0 ≤ x ≤ min(b̄_k, cap) and K_lo ≤ x + 2Δu ≤ K_hi.
+  void build(std::span<const UxRow> rows, double d, double xMax, std::array<double, 2> next) {
+    const double inv = 1 / (2 * d);
+    lp[0] = next[0] * inv;
+    lq[0] = -inv;
+    up[0] = next[1] * inv;
+    uq[0] = -inv;
+    nl = nu = 1;
+    xlo = 0;
+    xhi = std::min(xMax, kXCap);
+    for (const UxRow& w : rows) {
+      if (xOnly(w)) {  // lo ≤ ax·x ≤ hi
+        const double a = w.hi / w.ax, b = w.lo / w.ax;
+        const double top = w.ax > 0 ? a : b, bottom = w.ax > 0 ? b : a;
+        if (top < xhi) xhi = top;  // false for NaN (an infinite side)
+        if (bottom > xlo) xlo = bottom;
+        continue;
+      }
+      const double r = 1 / w.au, q = -w.ax * r;
+      const double a = w.hi * r, b = w.lo * r;  // u ≤ a + q x and u ≥ b + q x for au > 0
+      const double top = w.au > 0 ? a : b, bottom = w.au > 0 ? b : a;
+      if (std::isfinite(top)) {
+        up[nu] = top;
+        uq[nu++] = q;
+      }
+      if (std::isfinite(bottom)) {
+        lp[nl] = bottom;
+        lq[nl++] = q;
+      }
+    }
+  }
+
+  /// max_i L_i(x), its index into i.
+  double lower(double x, int& i) const {
+    double v = lp[0] + lq[0] * x;
+    i = 0;
+    for (int k = 1; k < nl; ++k) {
+      const double w = lp[k] + lq[k] * x;
+      if (w > v) {
+        v = w;
+        i = k;
+      }
+    }
+    return v;
+  }
+  /// min_j U_j(x), its index into j.
+  double upper(double x, int& j) const {
+    double v = up[0] + uq[0] * x;
+    j = 0;
+    for (int k = 1; k < nu; ++k) {
+      const double w = up[k] + uq[k] * x;
+      if (w < v) {
+        v = w;
+        j = k;
+      }
+    }
+    return v;
+  }
 };
 
-UxRow toUx(const StageRows& r, int j, double d) { return {2 * d * r.beta[j], r.alpha[j] + r.beta[j], r.lo[j], r.hi[j]}; }
+/// The largest (dir = 1) or smallest (dir = −1) x of the stage's polygon. g(x) = max L − min U
+/// is convex and the polygon's x-extent is {g ≤ 0} ∩ [xlo, xhi]: from the end of [xlo, xhi] in
+/// direction dir, each step goes to the root of the active pair L_i − U_j, a minorant of g, so
+/// no feasible x is skipped, and lands on the pair's vertex. false: no feasible x
+/// found (empty, or degenerate: the caller falls back to the general LP).
+bool extremeX(const StageLines& s, int dir, double& x) {
+  if (!(s.xlo <= s.xhi)) return false;
+  x = dir > 0 ? s.xhi : s.xlo;
+  const double stop = dir > 0 ? s.xlo : s.xhi;
+  for (int it = 0, cap = s.nl + s.nu + 4; it < cap; ++it) {
+    int i = 0, j = 0;
+    const double L = s.lower(x, i), U = s.upper(x, j), g = L - U;
+    if (g <= 1e-12 * std::max({1.0, std::abs(L), std::abs(U)})) return true;
+    const double slope = s.lq[i] - s.uq[j];  // g′ on the active pair
+    if (!(slope * dir > 0) || x == stop) return false;  // g ≥ g(x) > 0 beyond x: empty
+    const double xn = (s.up[j] - s.lp[i]) / slope;  // the pair's vertex (not x − g/slope: x may be 10¹²)
+    x = dir > 0 ? std::max(xn, stop) : std::min(xn, stop);
+  }
+  return false;
+}
 
-/// Stage k's half-planes (rows normalised by their largest coefficient, §O4.6): the rows of
-/// the interval, 0 ≤ x ≤ b̄_k, and K_lo ≤ x + 2Δu ≤ K_hi. `skip` leaves out one family
-/// (for the diagnosis of an empty set): -1 none, -2 the velocity bound, else the tag index.
-void stageHalfPlanes(const StageRows& r, int k, double d, double xMax, std::array<double, 2> next, std::vector<HalfPlane>& hp,
-                     int skipJoint = -1, int skipKind = -1, bool skipVelocity = false) {
+/// Stage k's half-planes for Seidel's LP (rows normalised by their largest coefficient,
+/// §O4.6): the rows, 0 ≤ x ≤ b̄_k, and K_lo ≤ x + 2Δu ≤ K_hi. `skip` leaves out one family
+/// (for the diagnosis of an empty set): the rows whose tag has (skipKind, skipJoint), and with
+/// skipVelocity the bound b̄_k.
+void stageHalfPlanes(std::span<const UxRow> rows, std::span<const RowTag> tags, double d, double xMax, std::array<double, 2> next,
+                     std::vector<HalfPlane>& hp, int skipJoint = -1, int skipKind = -1, bool skipVelocity = false) {
   hp.clear();
   // the bounding rows first (Lp2Options::ordered_prefix = 4): a parallelogram
   hp.push_back({0, 1, skipVelocity ? kXCap : std::min(xMax, kXCap)});
@@ -46,9 +142,9 @@ void stageHalfPlanes(const StageRows& r, int k, double d, double xMax, std::arra
   hp.push_back({2 * d * sc, sc, next[1] * sc});
   hp.push_back({0, -1, 0});
   hp.push_back({-2 * d * sc, -sc, -next[0] * sc});
-  for (int j = r.offset[k]; j < r.offset[k + 1]; ++j) {
-    if (r.tag[j].joint == skipJoint && static_cast<int>(r.tag[j].kind) == skipKind) continue;
-    const UxRow w = toUx(r, j, d);
+  for (std::size_t j = 0; j < rows.size(); ++j) {
+    if (!tags.empty() && tags[j].joint == skipJoint && static_cast<int>(tags[j].kind) == skipKind) continue;
+    const UxRow& w = rows[j];
     const double s = 1.0 / std::max(std::abs(w.au), std::abs(w.ax));
     if (std::isfinite(w.hi)) hp.push_back({w.au * s, w.ax * s, w.hi * s});
     if (std::isfinite(w.lo)) hp.push_back({-w.au * s, -w.ax * s, -w.lo * s});
@@ -67,21 +163,37 @@ bool zeroFeasible(const std::vector<HalfPlane>& hp) {
   return lo <= hi;
 }
 
+/// Stage k's x-extent by Seidel's LP (the general method, for the stages extremeX gives up
+/// on): false when empty.
+bool seidelExtent(std::span<const UxRow> rows, double d, double xMax, std::array<double, 2> next, std::vector<HalfPlane>& hp,
+                  double& xLo, double& xHi) {
+  stageHalfPlanes(rows, {}, d, xMax, next, hp);
+  const Lp2Result hi = maximize(0, 1, hp, kLp);
+  if (!hi.feasible) return false;
+  // min x over the set is 0 whenever x = 0 is feasible (x ≥ 0 is one of its rows)
+  const Lp2Result lo = zeroFeasible(hp) ? Lp2Result{true, true, 0.0, 0.0} : maximize(0, -1, hp, kLp);
+  if (!lo.feasible) return false;
+  xHi = hi.x;
+  xLo = lo.x;
+  return true;
+}
+
 /// Names the limit family whose removal makes stage k's set non-empty.
-std::string bindingLimit(const StageRows& r, int k, double d, double xMax, std::array<double, 2> next, std::vector<HalfPlane>& hp) {
+std::string bindingLimit(std::span<const UxRow> rows, std::span<const RowTag> tags, double d, double xMax, std::array<double, 2> next,
+                         std::vector<HalfPlane>& hp) {
   std::vector<std::pair<int, int>> families;  // (kind, joint)
-  for (int j = r.offset[k]; j < r.offset[k + 1]; ++j) {
-    const std::pair<int, int> f{static_cast<int>(r.tag[j].kind), r.tag[j].joint};
+  for (const RowTag& t : tags) {
+    const std::pair<int, int> f{static_cast<int>(t.kind), t.joint};
     if (std::find(families.begin(), families.end(), f) == families.end()) families.push_back(f);
   }
   std::string found;
   auto add = [&](const std::string& what) { found += (found.empty() ? "" : ", ") + what; };
   for (const auto& [kind, joint] : families) {
-    stageHalfPlanes(r, k, d, xMax, next, hp, joint, kind);
+    stageHalfPlanes(rows, tags, d, xMax, next, hp, joint, kind);
     if (maximize(0, 1, hp, kLp).feasible)
       add(std::string(kind == static_cast<int>(RowKind::Torque) ? "torque" : "acceleration") + " joint " + std::to_string(joint + 1));
   }
-  stageHalfPlanes(r, k, d, xMax, next, hp, -1, -1, true);
+  stageHalfPlanes(rows, tags, d, xMax, next, hp, -1, -1, true);
   if (maximize(0, 1, hp, kLp).feasible) add("velocity");
   return found.empty() ? "several limits together" : found;
 }
@@ -105,18 +217,19 @@ ToppResult solveToppReachability(const ToppProblem& p) {
   validate(p);
   if (p.w_energy > 0) throwBadInput("objective.energy: the reachability passes are time-optimal only; expected method: convex");
   const PathCoefficients pc = computePathCoefficients(p);
-  const StageRows rows = buildStageRows(pc, p);
-  ToppResult r = solveToppReachability(p, pc, rows);
+  ToppResult r = solveToppReachability(p, pc);
   r.runtime_setup = seconds(t0, Clock::now()) - r.runtime_solve;
   return r;
 }
 
-ToppResult solveToppReachability(const ToppProblem& p, const PathCoefficients& pc, const StageRows& rows) {
+ToppResult solveToppReachability(const ToppProblem& p, const PathCoefficients& pc) {
   const Clock::time_point t0 = Clock::now(), t1 = t0;
+  checkStaticTorques(pc, p);
+  const StageRowGenerator gen(pc, p);
   ToppResult r;
   r.s = p.grid;
   r.b_max = pc.b_max;
-  const int N = rows.intervals();
+  const int N = gen.intervals();
   const double b0 = p.sd_start * p.sd_start, bN = p.sd_end * p.sd_end;
   r.controllable.assign(N + 1, {0.0, 0.0});
   auto fail = [&](Status status, int k, const std::string& binding, const std::string& message) {
@@ -134,24 +247,24 @@ ToppResult solveToppReachability(const ToppProblem& p, const PathCoefficients& p
   r.controllable[N] = {bN, bN};
 
   // Backward pass: K_k = [min x, max x] over Ω_k ∩ {x + 2Δ_k u ∈ K_{k+1}}.
+  std::vector<UxRow> rows(gen.maxRows());
+  StageLines lines(gen.maxRows() * 2);
   std::vector<HalfPlane> hp;
-  hp.reserve(static_cast<std::size_t>(2 * (N > 0 ? rows.offset[1] - rows.offset[0] : 0) + 8));
   for (int k = N - 1; k >= 0; --k) {
     const double d = p.grid[k + 1] - p.grid[k];
-    stageHalfPlanes(rows, k, d, pc.b_max[k], r.controllable[k + 1], hp);
-    const Lp2Result hi = maximize(0, 1, hp, kLp);
-    // min x over the set is 0 whenever x = 0 is feasible (x ≥ 0 is one of its rows): a 1-D
-    // check of the half-planes at x = 0 replaces the second LP on most stages of a path that
-    // may stop (measured: 0.6–0.7 of the backward pass's LP time).
-    const Lp2Result lo = !hi.feasible ? hi : zeroFeasible(hp) ? Lp2Result{true, true, 0.0, 0.0} : maximize(0, -1, hp, kLp);
-    if (!hi.feasible || !lo.feasible) {
-      const std::string binding = bindingLimit(rows, k, d, pc.b_max[k], r.controllable[k + 1], hp);
+    const std::span<const UxRow> stage(rows.data(), gen.rows(k, rows.data()));
+    lines.build(stage, d, pc.b_max[k], r.controllable[k + 1]);
+    double xLo = 0, xHi = 0;
+    if (!(extremeX(lines, 1, xHi) && extremeX(lines, -1, xLo)) &&
+        !seidelExtent(stage, d, pc.b_max[k], r.controllable[k + 1], hp, xLo, xHi)) {
+      std::vector<RowTag> tags(stage.size());
+      gen.rows(k, rows.data(), tags.data());
+      const std::string binding = bindingLimit(stage, tags, d, pc.b_max[k], r.controllable[k + 1], hp);
       return fail(Status::Infeasible, k, binding,
                   "no admissible speed at s = " + num(p.grid[k]) + " (gridpoint " + std::to_string(k) + "); binding: " + binding);
     }
-    const double xHi = std::min(hi.x, pc.b_max[k]);
-    const double xLo = std::clamp(lo.x, 0.0, xHi);
-    r.controllable[k] = {xLo, xHi};
+    xHi = std::min(xHi, pc.b_max[k]);
+    r.controllable[k] = {std::clamp(xLo, 0.0, xHi), xHi};
   }
   const std::array<double, 2> K0 = r.controllable[0];
   const double tol0 = 1e-9 * std::max(1.0, K0[1]);
@@ -160,7 +273,8 @@ ToppResult solveToppReachability(const ToppProblem& p, const PathCoefficients& p
                 "start velocity not controllable: sd_start² = " + num(b0) + " is outside the controllable set [" + num(K0[0]) + ", " +
                     num(K0[1]) + "] of ṡ² at s = " + num(p.grid[0]));
 
-  // Forward pass: the greedy step.
+  // Forward pass: the greedy step, u_k the largest value the stage's lines allow at x_k (the
+  // lines of rows on x alone are left out: K_k already respects them).
   r.b.assign(N + 1, 0.0);
   r.a.assign(N, 0.0);
   double x = std::clamp(b0, K0[0], K0[1]);
@@ -168,20 +282,9 @@ ToppResult solveToppReachability(const ToppProblem& p, const PathCoefficients& p
   for (int k = 0; k < N; ++k) {
     const double d = p.grid[k + 1] - p.grid[k];
     const std::array<double, 2>& Kn = r.controllable[k + 1];
-    double ulo = (Kn[0] - x) / (2 * d), uhi = (Kn[1] - x) / (2 * d);
-    for (int j = rows.offset[k]; j < rows.offset[k + 1]; ++j) {
-      const UxRow w = toUx(rows, j, d);
-      const double sc = std::max(std::abs(w.au), std::abs(w.ax));
-      if (std::abs(w.au) <= 1e-13 * sc) continue;  // a row on x alone: K_k already respects it
-      const double a = (w.hi - w.ax * x) / w.au, b = (w.lo - w.ax * x) / w.au;
-      if (w.au > 0) {
-        uhi = std::min(uhi, a);
-        ulo = std::max(ulo, b);
-      } else {
-        uhi = std::min(uhi, b);
-        ulo = std::max(ulo, a);
-      }
-    }
+    lines.build(std::span<const UxRow>(rows.data(), gen.rows(k, rows.data())), d, pc.b_max[k], Kn);
+    int i = 0, j = 0;
+    const double ulo = lines.lower(x, i), uhi = lines.upper(x, j);
     if (ulo > uhi + 1e-7 * std::max({1.0, std::abs(uhi), std::abs(ulo)}))
       return fail(Status::NumericalError, k, "forward pass",
                   "the forward pass found no admissible acceleration at s = " + num(p.grid[k]) + " (gridpoint " +

@@ -5,6 +5,7 @@
 // quintic Hermite interpolation of samples (q, q′, q″), and a timed trajectory — the sampled
 // q(t) of any planner — taken as the path with s = t/T.
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "trajkit/core/types.hpp"
@@ -25,6 +26,10 @@ class GeometricPath {
   /// The derivatives of the piece that ends at s (left limits); differs from eval() only at
   /// corners.
   virtual void evalBefore(double s, VecX& q, VecX& dq, VecX& ddq) const { eval(s, q, dq, ddq); }
+  /// eval() at every parameter of `s` (increasing for speed, any order allowed) into the
+  /// columns of q, dq, ddq (resized to dof() × s.size()): the same values, but the splines
+  /// move their piece index along instead of searching for every point. The default calls eval().
+  virtual void evalMany(std::span<const double> s, MatX& q, MatX& dq, MatX& ddq) const;
   /// Where the path's pieces join (knots, sample points), sStart() and sEnd() included.
   virtual std::vector<double> breakpoints() const { return {sStart(), sEnd()}; }
   /// Interior breakpoints where q′ is discontinuous: the parameterisation must stop there.
@@ -38,6 +43,7 @@ class LinePath final : public GeometricPath {
   int dof() const override { return static_cast<int>(q0_.size()); }
   double sEnd() const override { return 1.0; }
   void eval(double s, VecX& q, VecX& dq, VecX& ddq) const override;
+  void evalMany(std::span<const double> s, MatX& q, MatX& dq, MatX& ddq) const override;
 
  private:
   VecX q0_, dq_;
@@ -89,6 +95,7 @@ class CubicSplinePath final : public GeometricPath {
   double sStart() const override { return s_.front(); }
   double sEnd() const override { return s_.back(); }
   void eval(double s, VecX& q, VecX& dq, VecX& ddq) const override;
+  void evalMany(std::span<const double> s, MatX& q, MatX& dq, MatX& ddq) const override;
   std::vector<double> breakpoints() const override { return s_; }
   /// Coefficients of piece j: q = c0 + c1 t + c2 t² + c3 t³, t = s − s_j; a 4 × n block.
   const MatX& coefficients() const { return coef_; }
@@ -109,6 +116,7 @@ class HermitePath final : public GeometricPath {
   double sStart() const override { return s_.front(); }
   double sEnd() const override { return s_.back(); }
   void eval(double s, VecX& q, VecX& dq, VecX& ddq) const override;
+  void evalMany(std::span<const double> s, MatX& q, MatX& dq, MatX& ddq) const override;
   std::vector<double> breakpoints() const override { return s_; }
 
  private:
@@ -132,6 +140,7 @@ class TimedTrajectoryPath final : public GeometricPath {
   int dof() const override { return hermite_->dof(); }
   double sEnd() const override { return 1.0; }
   void eval(double s, VecX& q, VecX& dq, VecX& ddq) const override { hermite_->eval(s, q, dq, ddq); }
+  void evalMany(std::span<const double> s, MatX& q, MatX& dq, MatX& ddq) const override { hermite_->evalMany(s, q, dq, ddq); }
   std::vector<double> breakpoints() const override { return hermite_->breakpoints(); }
   /// The moving part's time span in the trajectory: [t_first, t_first + T].
   double timeStart() const { return t0_; }

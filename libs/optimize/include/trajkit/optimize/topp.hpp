@@ -50,9 +50,9 @@ struct ToppResult {
 /// Reachability analysis (§O4.6). Throws BadInput for an invalid problem (validate(), rows
 /// that exclude 0); infeasibility is the result's status, with failed_at set.
 ToppResult solveToppReachability(const ToppProblem& problem);
-/// The passes alone, on coefficients and rows computed by the caller (computePathCoefficients,
-/// buildStageRows of the same problem); runtime_setup is 0.
-ToppResult solveToppReachability(const ToppProblem& problem, const PathCoefficients& coefficients, const StageRows& rows);
+/// The passes alone (rows included), on coefficients the caller computed for the same problem
+/// (computePathCoefficients); runtime_setup is 0.
+ToppResult solveToppReachability(const ToppProblem& problem, const PathCoefficients& coefficients);
 
 /// The convex NLP of §O4.5 in the variables b_0..b_N, solved by Ipopt through solveNlp with an
 /// exact Hessian. `options` defaults for TOPP: toppSolverOptions(). `b_start` (N + 1 values,

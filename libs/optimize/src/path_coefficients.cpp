@@ -161,12 +161,12 @@ StageRowGenerator::StageRowGenerator(const PathCoefficients& pc, const ToppProbl
   accHi_ = acc.hi;
   trqLo_ = trq.lo;
   trqHi_ = trq.hi;
-  auto bounded = [&](const Bounds& b, std::vector<bool>& out) {
-    out.assign(n_, false);
-    for (Eigen::Index i = 0; i < b.lo.size(); ++i) out[i] = std::isfinite(b.lo[i]) || std::isfinite(b.hi[i]);
+  auto bounded = [&](const Bounds& b, std::vector<int>& joints) {
+    for (int i = 0; i < b.lo.size(); ++i)
+      if (std::isfinite(b.lo[i]) || std::isfinite(b.hi[i])) joints.push_back(i);
   };
-  bounded(acc, accBounded_);
-  bounded(trq, trqBounded_);
+  bounded(acc, accJoints_);
+  bounded(trq, trqJoints_);
   accScale_.assign(n_, 1.0);
   for (Eigen::Index i = 0; i < acc.lo.size(); ++i) accScale_[i] = boundScale(acc.lo[i], acc.hi[i]);
   const int families = (acc_ ? 1 : 0) + (trq_ ? 1 : 0);
@@ -177,22 +177,21 @@ StageRowGenerator::StageRowGenerator(const PathCoefficients& pc, const ToppProbl
   }
 }
 
-int StageRowGenerator::family(RowKind kind, const PointCoefficients& at, int j, double d, At where, UxRow* out,
-                              RowTag* tags) const {
-  const bool torque = kind == RowKind::Torque;
+template <bool torque>
+int StageRowGenerator::family(const PointCoefficients& at, int j, double d, At where, UxRow* out, RowTag* tags) const {
+  constexpr RowKind kind = torque ? RowKind::Torque : RowKind::Acceleration;
   const double* M = (torque ? at.m : at.dq).col(j).data();
   const double* C = (torque ? at.c : at.ddq).col(j).data();
   const double* g = torque ? at.g.col(j).data() : nullptr;
-  const VecX& lo = torque ? trqLo_ : accLo_;
-  const VecX& hi = torque ? trqHi_ : accHi_;
+  const double* lo = (torque ? trqLo_ : accLo_).data();
+  const double* hi = (torque ? trqHi_ : accHi_).data();
   // the multiple of q″ (or c) in the u coefficient (§O4.4, UxRow)
   const double cu = where == At::Start ? 0.0 : where == At::End ? 2 * d : d;
   int count = 0;
-  for (int i = 0; i < n_; ++i) {
-    if (!(torque ? trqBounded_ : accBounded_)[i]) continue;
+  for (int i : torque ? trqJoints_ : accJoints_) {
     UxRow r{M[i] + cu * C[i], C[i], lo[i], hi[i]};
     double scale = accScale_[i];
-    if (torque) {
+    if constexpr (torque) {
       r.lo -= g[i];
       r.hi -= g[i];
       scale = boundScale(r.lo, r.hi);
@@ -209,8 +208,8 @@ int StageRowGenerator::family(RowKind kind, const PointCoefficients& at, int j, 
 
 int StageRowGenerator::point(const PointCoefficients& at, int j, double d, At where, UxRow* out, RowTag* tags) const {
   int count = 0;
-  if (acc_) count += family(RowKind::Acceleration, at, j, d, where, out, tags);
-  if (trq_) count += family(RowKind::Torque, at, j, d, where, out + count, tags ? tags + count : nullptr);
+  if (acc_) count += family<false>(at, j, d, where, out, tags);
+  if (trq_) count += family<true>(at, j, d, where, out + count, tags ? tags + count : nullptr);
   return count;
 }
 
@@ -232,9 +231,9 @@ int StageRowGenerator::rows(int k, UxRow* out, RowTag* tags) const {
     // exceeded q̈max by up to 1.99× [measured on the clamped spline, K = 100…1000].
     // Torque rows stay at the midpoint only (the §O7 midpoint tables).
     if (acc_) {
-      count += family(RowKind::Acceleration, pc_.grid, k, d, At::Start, out + count, tagsAt(count));
+      count += family<false>(pc_.grid, k, d, At::Start, out + count, tagsAt(count));
       const auto [end, j] = endPoint(k);
-      count += family(RowKind::Acceleration, *end, j, d, At::End, out + count, tagsAt(count));
+      count += family<false>(*end, j, d, At::End, out + count, tagsAt(count));
     }
     return count;
   }

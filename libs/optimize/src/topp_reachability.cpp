@@ -39,22 +39,24 @@ double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::d
 /// A row on x alone (a rest point, q′ = 0): its u coefficient vanishes against the x one.
 bool xOnly(const UxRow& w) { return std::abs(w.au) <= 1e-13 * std::max(std::abs(w.au), std::abs(w.ax)); }
 
-/// Stage k as lines in the (u, x) plane: u ≥ lp[i] + lq[i]·x (i < nl), u ≤ up[j] + uq[j]·x
-/// (j < nu), xlo ≤ x ≤ xhi. Buffers sized once per solve (`capacity` rows).
+/// u = p + q·x.
+struct Line {
+  double p, q;
+};
+
+/// Stage k as lines in the (u, x) plane: u ≥ lower[i] (i < nl), u ≤ upper[j] (j < nu),
+/// xlo ≤ x ≤ xhi. The lines live in a LineStore.
 struct StageLines {
-  std::vector<double> lp, lq, up, uq;
+  Line* lower = nullptr;
+  Line* upper = nullptr;
   int nl = 0, nu = 0;
   double xlo = 0, xhi = 0;
-
-  explicit StageLines(int capacity) : lp(capacity + 1), lq(capacity + 1), up(capacity + 1), uq(capacity + 1) {}
 
   /// From the stage's rows, 0 ≤ x ≤ min(b̄_k, cap) and K_lo ≤ x + 2Δu ≤ K_hi.
   void build(std::span<const UxRow> rows, double d, double xMax, std::array<double, 2> next) {
     const double inv = 1 / (2 * d);
-    lp[0] = next[0] * inv;
-    lq[0] = -inv;
-    up[0] = next[1] * inv;
-    uq[0] = -inv;
+    lower[0] = {next[0] * inv, -inv};
+    upper[0] = {next[1] * inv, -inv};
     nl = nu = 1;
     xlo = 0;
     xhi = std::min(xMax, kXCap);
@@ -69,23 +71,17 @@ struct StageLines {
       const double r = 1 / w.au, q = -w.ax * r;
       const double a = w.hi * r, b = w.lo * r;  // u ≤ a + q x and u ≥ b + q x for au > 0
       const double top = w.au > 0 ? a : b, bottom = w.au > 0 ? b : a;
-      if (std::isfinite(top)) {
-        up[nu] = top;
-        uq[nu++] = q;
-      }
-      if (std::isfinite(bottom)) {
-        lp[nl] = bottom;
-        lq[nl++] = q;
-      }
+      if (std::isfinite(top)) upper[nu++] = {top, q};
+      if (std::isfinite(bottom)) lower[nl++] = {bottom, q};
     }
   }
 
   /// max_i L_i(x), its index into i.
-  double lower(double x, int& i) const {
-    double v = lp[0] + lq[0] * x;
+  double lowerAt(double x, int& i) const {
+    double v = lower[0].p + lower[0].q * x;
     i = 0;
     for (int k = 1; k < nl; ++k) {
-      const double w = lp[k] + lq[k] * x;
+      const double w = lower[k].p + lower[k].q * x;
       if (w > v) {
         v = w;
         i = k;
@@ -94,11 +90,11 @@ struct StageLines {
     return v;
   }
   /// min_j U_j(x), its index into j.
-  double upper(double x, int& j) const {
-    double v = up[0] + uq[0] * x;
+  double upperAt(double x, int& j) const {
+    double v = upper[0].p + upper[0].q * x;
     j = 0;
     for (int k = 1; k < nu; ++k) {
-      const double w = up[k] + uq[k] * x;
+      const double w = upper[k].p + upper[k].q * x;
       if (w < v) {
         v = w;
         j = k;
@@ -106,6 +102,27 @@ struct StageLines {
     }
     return v;
   }
+};
+
+/// The lines of every stage, built by the backward pass and read again by the forward pass
+/// (rows + 1 lines per side and stage: 0.4 kB a stage for the 6-DOF spline).
+class LineStore {
+ public:
+  LineStore(int stages, int rows) : cap_(rows + 1), lower_(std::size_t(stages) * cap_), upper_(lower_.size()), count_(stages) {}
+  StageLines stage(int k) {
+    StageLines s;
+    s.lower = lower_.data() + std::size_t(k) * cap_;
+    s.upper = upper_.data() + std::size_t(k) * cap_;
+    s.nl = count_[k][0];
+    s.nu = count_[k][1];
+    return s;
+  }
+  void keep(int k, const StageLines& s) { count_[k] = {s.nl, s.nu}; }
+
+ private:
+  int cap_;
+  std::vector<Line> lower_, upper_;
+  std::vector<std::array<int, 2>> count_;
 };
 
 /// The largest (dir = 1) or smallest (dir = −1) x of the stage's polygon. g(x) = max L − min U
@@ -119,11 +136,11 @@ bool extremeX(const StageLines& s, int dir, double& x) {
   const double stop = dir > 0 ? s.xlo : s.xhi;
   for (int it = 0, cap = s.nl + s.nu + 4; it < cap; ++it) {
     int i = 0, j = 0;
-    const double L = s.lower(x, i), U = s.upper(x, j), g = L - U;
+    const double L = s.lowerAt(x, i), U = s.upperAt(x, j), g = L - U;
     if (g <= 1e-12 * std::max({1.0, std::abs(L), std::abs(U)})) return true;
-    const double slope = s.lq[i] - s.uq[j];  // g′ on the active pair
+    const double slope = s.lower[i].q - s.upper[j].q;  // g′ on the active pair
     if (!(slope * dir > 0) || x == stop) return false;  // g ≥ g(x) > 0 beyond x: empty
-    const double xn = (s.up[j] - s.lp[i]) / slope;  // the pair's vertex (not x − g/slope: x may be 10¹²)
+    const double xn = (s.upper[j].p - s.lower[i].p) / slope;  // the pair's vertex (not x − g/slope: x may be 10¹²)
     x = dir > 0 ? std::max(xn, stop) : std::min(xn, stop);
   }
   return false;
@@ -248,12 +265,14 @@ ToppResult solveToppReachability(const ToppProblem& p, const PathCoefficients& p
 
   // Backward pass: K_k = [min x, max x] over Ω_k ∩ {x + 2Δ_k u ∈ K_{k+1}}.
   std::vector<UxRow> rows(gen.maxRows());
-  StageLines lines(gen.maxRows() * 2);
+  LineStore store(N, gen.maxRows());
   std::vector<HalfPlane> hp;
   for (int k = N - 1; k >= 0; --k) {
     const double d = p.grid[k + 1] - p.grid[k];
     const std::span<const UxRow> stage(rows.data(), gen.rows(k, rows.data()));
+    StageLines lines = store.stage(k);
     lines.build(stage, d, pc.b_max[k], r.controllable[k + 1]);
+    store.keep(k, lines);
     double xLo = 0, xHi = 0;
     if (!(extremeX(lines, 1, xHi) && extremeX(lines, -1, xLo)) &&
         !seidelExtent(stage, d, pc.b_max[k], r.controllable[k + 1], hp, xLo, xHi)) {
@@ -273,8 +292,8 @@ ToppResult solveToppReachability(const ToppProblem& p, const PathCoefficients& p
                 "start velocity not controllable: sd_start² = " + num(b0) + " is outside the controllable set [" + num(K0[0]) + ", " +
                     num(K0[1]) + "] of ṡ² at s = " + num(p.grid[0]));
 
-  // Forward pass: the greedy step, u_k the largest value the stage's lines allow at x_k (the
-  // lines of rows on x alone are left out: K_k already respects them).
+  // Forward pass: the greedy step, u_k the largest value the stage's lines (kept from the
+  // backward pass) allow at x_k; rows on x alone have no line: K_k already respects them.
   r.b.assign(N + 1, 0.0);
   r.a.assign(N, 0.0);
   double x = std::clamp(b0, K0[0], K0[1]);
@@ -282,9 +301,9 @@ ToppResult solveToppReachability(const ToppProblem& p, const PathCoefficients& p
   for (int k = 0; k < N; ++k) {
     const double d = p.grid[k + 1] - p.grid[k];
     const std::array<double, 2>& Kn = r.controllable[k + 1];
-    lines.build(std::span<const UxRow>(rows.data(), gen.rows(k, rows.data())), d, pc.b_max[k], Kn);
+    const StageLines lines = store.stage(k);
     int i = 0, j = 0;
-    const double ulo = lines.lower(x, i), uhi = lines.upper(x, j);
+    const double ulo = lines.lowerAt(x, i), uhi = lines.upperAt(x, j);
     if (ulo > uhi + 1e-7 * std::max({1.0, std::abs(uhi), std::abs(ulo)}))
       return fail(Status::NumericalError, k, "forward pass",
                   "the forward pass found no admissible acceleration at s = " + num(p.grid[k]) + " (gridpoint " +

@@ -66,7 +66,8 @@ class StageRowGenerator {
  private:
   /// Where a point's rows are evaluated relative to interval k (the cases of §O4.4).
   enum class At { Start, End, Mid };
-  int family(RowKind kind, const PointCoefficients& at, int j, double d, At where, UxRow* out, RowTag* tags) const;
+  template <bool torque>  ///< τ rows (m, c, g) or q̈ rows (q′, q″)
+  int family(const PointCoefficients& at, int j, double d, At where, UxRow* out, RowTag* tags) const;
   int point(const PointCoefficients& at, int j, double d, At where, UxRow* out, RowTag* tags) const;
   /// The coefficients of gridpoint k + 1 as seen from interval k: before_corner at a corner.
   std::pair<const PointCoefficients*, int> endPoint(int k) const;
@@ -77,7 +78,7 @@ class StageRowGenerator {
   ToppScheme scheme_;
   bool acc_ = false, trq_ = false;
   VecX accLo_, accHi_, trqLo_, trqHi_;  ///< per-joint bounds (±∞ where none)
-  std::vector<bool> accBounded_, trqBounded_;  ///< a finite bound on at least one side
+  std::vector<int> accJoints_, trqJoints_;  ///< the joints with a finite bound on at least one side
   std::vector<double> accScale_;               ///< max(1, |finite bounds|) per joint
 };
 

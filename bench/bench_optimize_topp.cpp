@@ -4,8 +4,10 @@
 //     |q̈| limits, K uniform gridpoints, rest to rest, reachability. One iteration is one solve:
 //     path evaluation at the points the scheme needs, the rows, both passes and the time law
 //     (solveToppReachability); the spline is built once, outside the loop. Counters: duration
-//     [s], the sampled max ratios (10 samples per interval plus the gridpoints, max over joints)
-//     and, for interpolation, the relative deviation from TOPP-RA's duration.
+//     [s], the sampled max ratios (10 samples per interval plus the gridpoints, max over joints),
+//     for interpolation the relative deviation from TOPP-RA's duration (dev_toppra), and
+//     cpu_vs_toppra: this thread's CPU time per solve over TOPP-RA's published one at the same K
+//     (K = 100, 200, 500; the target is ≤ 0.5; for midpoint against TOPP-RA's interpolation).
 //   * BM_ToppPuma/<P1|P2>/<scheme>/<K> — §O8.2 P1 (straight line) and P2 (natural spline) of
 //     the Puma 560 with the R-M1 torque and velocity limits (3 ID calls per evaluation point).
 //   * BM_ToppPumaConvex/<P1|P2>/<K> — the same, midpoint scheme, Ipopt (R4).
@@ -15,6 +17,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <ctime>
 #include <map>
 #include <memory>
 #include <numbers>
@@ -58,6 +61,16 @@ const SplineCase& splineCase() {
 
 /// TOPP-RA 0.6.2's durations on the spline case (the issue; K = 1000 from its fine-grid list).
 const std::map<int, double> kToppraDuration = {{100, 2.929308}, {200, 2.865729}, {500, 2.824742}, {1000, 2.810517}};
+/// TOPP-RA 0.6.2's CPU time per solve on the spline case [s] (the issue; none published for K = 1000).
+const std::map<int, double> kToppraCpu = {{100, 114.5e-6}, {200, 231.9e-6}, {500, 571.5e-6}};
+
+/// CPU time of this thread [s]: the benchmark's own clock, read around the timed loop for the
+/// ratio to TOPP-RA's figure.
+double threadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 struct PumaCase {
   Robot robot = loadRobot("puma560");
@@ -142,10 +155,13 @@ void BM_ToppSpline(benchmark::State& state, ToppScheme scheme) {
       return;
     }
   }
+  const double cpu0 = threadCpuSeconds();
   for (auto _ : state) {
     ToppResult r = solveToppReachability(p);
     benchmark::DoNotOptimize(r.duration);
   }
+  const double cpuPerSolve = (threadCpuSeconds() - cpu0) / static_cast<double>(state.iterations());
+  if (const auto t = kToppraCpu.find(K); t != kToppraCpu.end()) state.counters["cpu_vs_toppra"] = cpuPerSolve / t->second;
   state.counters["duration"] = check.duration;
   reportRatios(state, p, check);
 }

@@ -4,8 +4,9 @@
 // and K_{k+1} allow at x_k.
 //
 // Speed (the benchmark against TOPP-RA): the rows of a stage are generated when the
-// pass reaches it (StageRowGenerator, nothing stored per grid) and turned into lines u ≥ L_i(x),
-// u ≤ U_j(x) plus an x-interval (rows without u, e.g. at a rest point q′ = 0). The polygon's
+// backward pass reaches it (StageRowGenerator, no rows stored for the grid) and turned into
+// lines u ≥ L_i(x), u ≤ U_j(x) plus an x-interval (rows without u, e.g. at a rest point
+// q′ = 0); the lines are kept for the forward pass (LineStore). The polygon's
 // x-extent is {x : g(x) ≤ 0} with g = max L_i − min U_j convex, found by Newton steps on g from
 // the end of the x-interval (extremeX) — in practice 1–3 sweeps over ~26 lines instead of the
 // general 2-variable LP. Where that finds no point (an empty or degenerate stage) the stage is

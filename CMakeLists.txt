@@ -13,14 +13,23 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(BUILD_TESTING "Build the tests" ON)
 option(TRAJKIT_BENCH "Build the benchmarks in bench/ (needs Google Benchmark and Orocos KDL)" ON)
 
-# TRAJKIT_FUZZ: the libFuzzer harnesses of tests/fuzz (clang only, a build directory of its own:
-# every library is instrumented for coverage, ASan and UBSan; README, "Reliability").
+# TRAJKIT_FUZZ: the libFuzzer harnesses of tests/fuzz (clang only, a build directory of its own;
+# README, "Reliability"). The libraries of TRAJKIT_FUZZ_INSTRUMENT -- by default core, model and
+# both io libraries: the YAML layer, the robot-file and CSV readers and every kind's parse and
+# check -- and the harnesses are compiled with coverage feedback (fuzzer-no-link), ASan and
+# UBSan; the solver modules underneath are plain clang code (a faster build). ALL
+# instruments every library.
 option(TRAJKIT_FUZZ "Build the libFuzzer harnesses fuzz_<name> of tests/fuzz (clang)" OFF)
+set(TRAJKIT_FUZZ_INSTRUMENT "core;model;io_model;io" CACHE STRING
+    "TRAJKIT_FUZZ: the libraries (trajkit_<name>) built with coverage, ASan and UBSan, or ALL")
+set(TRAJKIT_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
 if(TRAJKIT_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "TRAJKIT_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++)")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  if(TRAJKIT_FUZZ_INSTRUMENT STREQUAL "ALL")
+    add_compile_options(${TRAJKIT_FUZZ_FLAGS})
+  endif()
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -45,6 +54,12 @@ endforeach()
 
 if(TARGET trajkit_io)
   add_subdirectory(apps/trajkit)
+endif()
+
+if(TRAJKIT_FUZZ AND NOT TRAJKIT_FUZZ_INSTRUMENT STREQUAL "ALL")
+  foreach(name IN LISTS TRAJKIT_FUZZ_INSTRUMENT)
+    target_compile_options(trajkit_${name} PRIVATE ${TRAJKIT_FUZZ_FLAGS})
+  endforeach()
 endif()
 
 include(TrajkitInstall)  # cmake --install: libraries, headers, trajkit, trajkitConfig.cmake

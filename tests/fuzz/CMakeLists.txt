@@ -1,6 +1,7 @@
 # Fuzzing of the untrusted-input readers: problem files with every kind's check, robot files,
 # CSV files (README, "Reliability"). Two builds of the same harness functions:
-#  * TRAJKIT_FUZZ=ON (clang, a build directory of its own): libFuzzer executables fuzz_<name>;
+#  * TRAJKIT_FUZZ=ON (clang, a build directory of its own): libFuzzer executables fuzz_<name>
+#    (the harness and the libraries of TRAJKIT_FUZZ_INSTRUMENT with coverage, ASan and UBSan);
 #  * the normal build (and the sanitizer build of .ci/sanitizers): fuzz_replay_<name> replays
 #    the kept inputs tests/fuzz/corpus/<name>/ and the seed files as a ctest test (label fuzz).
 set(seeds_problem ${PROJECT_SOURCE_DIR}/problems ${PROJECT_SOURCE_DIR}/tests/cli/bad)
@@ -11,6 +12,7 @@ foreach(name problem robot csv)
   if(TRAJKIT_FUZZ)
     set(target fuzz_${name})
     add_executable(${target} fuzz_${name}.cpp)
+    target_compile_options(${target} PRIVATE ${TRAJKIT_FUZZ_FLAGS})
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)
   else()
     set(target fuzz_replay_${name})

@@ -6,14 +6,13 @@
 #include <limits>
 #include <random>
 
+#include "trajkit/core/angle.hpp"
 #include "trajkit/core/error.hpp"
 #include "trajkit/kinematics/forward.hpp"
 #include "trajkit/kinematics/jacobian.hpp"
 
 namespace trajkit {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 /// The rotation vector φ t of R (log map), robust at φ ≈ 0 and φ ≈ π.
 Vec3 rotationLog(const Mat3& R) {

@@ -5,7 +5,7 @@
 //   VecXT<J> q = ..., qd = ..., qdd = ...;  // seed q[i].v[i] = 1, qd[i].v[6+i] = 1, ...
 //   VecXT<J> tau = trajkit::rnea(robot, q, qd, qdd);   // tau[i].v = ∂τ_i/∂(q, q̇, q̈)
 // Explicitly instantiated N: TRAJKIT_DYNAMICS_JET_SIZES below. To add a size, append it there
-// (and only there): src/instantiate_jet.cpp instantiates every listed N.
+// (and only there): src/instantiate_jet_*.cpp instantiate every listed N.
 #include <ceres/jet.h>
 
 #include "trajkit/dynamics/dynamics.hpp"

@@ -17,6 +17,7 @@
 #include "trajkit/control/joint_control.hpp"
 #include "trajkit/control/slotine_li.hpp"
 #include "trajkit/control/slotine_li_cartesian.hpp"
+#include "trajkit/control/sliding_siso.hpp"
 #include "trajkit/core/error.hpp"
 #include "trajkit/dynamics/crba.hpp"
 #include "trajkit/control/mrac.hpp"
@@ -30,7 +31,7 @@ namespace trajkit::io {
 namespace {
 
 // The controller types of spec/40 §9 this kind runs, by family.
-const std::vector<std::string> kJointTypes = {"decentralized_servo", "computed_torque", "joint_pid", "sliding_robot", "perturbation_lq", "slotine_li_joint", "mrac"};
+const std::vector<std::string> kJointTypes = {"decentralized_servo", "computed_torque", "joint_pid", "sliding_siso", "sliding_robot", "perturbation_lq", "slotine_li_joint", "mrac"};
 const std::vector<std::string> kCartesianTypes = {"rmac", "slotine_li_cartesian", "stiffness", "impedance", "hybrid"};
 
 bool isCartesian(const std::string& type) {
@@ -185,6 +186,7 @@ struct ControllerSetup {
   SlotineLiGains slotine;   // for the Lyapunov function
   std::vector<ServoDesign> servo;  // decentralized servo: the designs
   VecX Dbar;
+  double eta = 0;           // sliding_siso: for the reaching-time bound (5.101)
   nlohmann::json design;    // what the controller's design computed (written as result.json "design")
 };
 
@@ -288,6 +290,33 @@ ControllerSetup readController(const Value& c, const Robot& model, const Referen
       g.phi = readGain(c, "phi", n, true);
     }
     setup.make = [=] { return std::make_unique<SlidingRobot>(model, ref, g); };
+  } else if (type == "sliding_siso") {
+    c.allowKeys({"type", "lambda", "eta", "phi", "phi_mode", "phi_min", "surface", "F", "b_min", "b_max"});
+    if (n != 1) c.at("type", "").fail("sliding_siso is the SISO law of (5.97)-(5.156): it needs a robot with one joint, got " + std::to_string(n));
+    SisoSlidingOptions so;
+    so.lambda = c.at("lambda", "the surface parameter lambda > 0 (5.99)").positive();
+    so.eta = c.at("eta", "the reaching rate eta > 0 of the sliding condition (5.100)").positive();
+    const std::string mode = c.has("phi_mode") ? c.at("phi_mode", "").choice({"const", "balance"}) : "const";
+    if (mode == "balance") {
+      if (c.has("phi")) c.at("phi", "").fail("phi_mode: balance integrates phi(t) from (5.148)/(5.155)-(5.156) with phi(0) = beta k(x_a(0))/lambda; drop 'phi'");
+      so.phi_mode = BoundaryLayerMode::Balance;
+      if (c.has("phi_min")) so.phi_min = c.at("phi_min", "the floor of phi(t)").positive();
+    } else {
+      if (c.has("phi_min")) c.at("phi_min", "").fail("phi_min is the floor of the time-varying layer: it needs phi_mode: balance");
+      so.phi = c.at("phi", "the boundary-layer width phi >= 0 (0: the sign law (5.105))").nonNegative();
+    }
+    if (c.has("surface"))
+      so.surface = c.at("surface", "").choice({"proportional", "integral"}) == "integral" ? SlidingSurface::Integral : SlidingSurface::Proportional;
+    SlidingSisoBounds b;
+    b.F = c.at("F", "the bound F >= |f - f_hat| of the model error (5.110), rad/s^2 (m/s^2)").nonNegative();
+    if (c.has("b_min") != c.has("b_max")) c.fail("give both 'b_min' and 'b_max' (bounds of the input gain b = 1/H, (5.128)) or neither");
+    if (c.has("b_min")) {
+      b.b_min = c.at("b_min", "the lower bound of b = 1/H").positive();
+      b.b_max = c.at("b_max", "the upper bound of b = 1/H").positive();
+      if (b.b_max < b.b_min) c.at("b_max", "").fail("expected b_max >= b_min");
+    }
+    setup.eta = so.eta;
+    setup.make = [=] { return std::make_unique<SlidingSiso>(model, ref, so, b); };
   } else if (type == "perturbation_lq") {
     c.allowKeys({"type", "Q", "R", "QN"});
     const Value qv = c.at("Q", "the state weight on [q - q_ref; qd - qd_ref] (2n x 2n)"), rw = c.at("R", "the torque weight (n x n)");
@@ -586,6 +615,33 @@ ProblemKind controlSimulateKind() {
       if (!env.empty()) {
         j["contact_force"] = {{"final", toJson(VecX(log.force.row(N - 1).transpose()))},
                               {"max_abs", columnStatistics(log.force)["max_abs"]}};
+      }
+      if (type == "sliding_siso") {
+        // Signals s, phi. Reaching: outside the layer d/dt(|s| − φ) ≤ −η ((5.100), (5.142)), so
+        // |s| ≤ φ within (|s(0)| − φ(0))/η; with the sign law (φ = 0) s reaches 0 (s changes sign).
+        const double s0 = sig(0, 0), phi0 = sig(0, 1);
+        Eigen::Index reach = -1;
+        for (Eigen::Index k = 0; k < N && reach < 0; ++k) {
+          const double sk = sig(k, 0), phik = sig(k, 1);
+          if (phik > 0 ? std::abs(sk) <= phik : (sk == 0 || sk * s0 < 0 || s0 == 0)) reach = k;
+        }
+        double maxS = 0, maxRatio = 0;
+        for (Eigen::Index k = std::max<Eigen::Index>(reach, 0); reach >= 0 && k < N; ++k) {
+          maxS = std::max(maxS, std::abs(sig(k, 0)));
+          if (sig(k, 1) > 0) maxRatio = std::max(maxRatio, std::abs(sig(k, 0)) / sig(k, 1));
+        }
+        const double bound = std::max(0.0, std::abs(s0) - phi0) / setup.eta;
+        nlohmann::json& sl = j["sliding"];
+        sl["s0"] = s0;
+        sl["reach_time_bound"] = bound;
+        sl["reach_time"] = reach >= 0 ? nlohmann::json(log.t[reach] - t0) : nlohmann::json(nullptr);
+        sl["reached_within_bound"] = reach >= 0 && log.t[reach] - t0 <= bound + o.control_period;
+        sl["max_abs_s_after_reaching"] = maxS;
+        if (phi0 > 0) {
+          sl["max_s_over_phi_after_reaching"] = maxRatio;
+          sl["within_layer_after_reaching"] = reach >= 0 && maxRatio <= 1;
+        }
+        sl["phi"] = {{"initial", phi0}, {"min", sig.col(1).minCoeff()}, {"max", sig.col(1).maxCoeff()}};
       }
       const bool slotine = type == "slotine_li_joint" || type == "slotine_li_cartesian";
       if (slotine) {

@@ -18,6 +18,7 @@
 #include "trajkit/control/slotine_li.hpp"
 #include "trajkit/control/slotine_li_cartesian.hpp"
 #include "trajkit/control/sliding_siso.hpp"
+#include "trajkit/control/slotine_li_constrained.hpp"
 #include "trajkit/core/error.hpp"
 #include "trajkit/dynamics/crba.hpp"
 #include "trajkit/control/mrac.hpp"
@@ -32,7 +33,7 @@ namespace {
 
 // The controller types of spec/40 §9 this kind runs, by family.
 const std::vector<std::string> kJointTypes = {"decentralized_servo", "computed_torque", "joint_pid", "sliding_siso", "sliding_robot", "perturbation_lq", "slotine_li_joint", "mrac"};
-const std::vector<std::string> kCartesianTypes = {"rmac", "slotine_li_cartesian", "stiffness", "impedance", "hybrid"};
+const std::vector<std::string> kCartesianTypes = {"rmac", "slotine_li_cartesian", "slotine_li_constrained", "stiffness", "impedance", "hybrid"};
 
 bool isCartesian(const std::string& type) {
   return std::find(kCartesianTypes.begin(), kCartesianTypes.end(), type) != kCartesianTypes.end();
@@ -430,6 +431,29 @@ ControllerSetup readController(const Value& c, const Robot& model, const Referen
       setup.slotine = g;
       const TaskSpace task = setup.task;
       setup.make = [=] { return std::make_unique<SlotineLiCartesian>(model, task, ref, g); };
+    } else if (type == "slotine_li_constrained") {
+      c.allowKeys({"type", "task", "orientation", "S", "Lambda", "KP", "KD", "Gamma", "F_a", "KPF", "Kvf"});
+      if (m != n)
+        (c.has("task") ? c.at("task", "") : c).fail("constrained Slotine-Li needs J^-1: as many task axes as joints (" + std::to_string(n) +
+                                                   "), got " + std::to_string(m));
+      if (env.empty()) c.fail("constrained Slotine-Li needs an 'environment' to push against (and to sense the force)");
+      SlotineLiConstrainedGains g;
+      const Value sv = c.at("S", "the selection per task axis: 1 position (x_CP), 0 force (x_CF)");
+      g.S = sv.vector(m);
+      for (int i = 0; i < m; ++i)
+        if (g.S[i] != 0 && g.S[i] != 1) sv.fail("expected 0 (force) or 1 (position) per task axis");
+      g.Lambda = readGain(c, "Lambda", m, false);
+      g.KP = readGain(c, "KP", m, true, 0.0);
+      g.KD = readGain(c, "KD", m, false);
+      g.Gamma = readGain(c, "Gamma", parameterCount(robot), false);
+      g.F_a = c.at("F_a", "the force reference per task axis (robot on environment), N").vector(m);
+      g.KPF = readGain(c, "KPF", m, true);
+      g.Kvf = readGain(c, "Kvf", m, true);
+      if (auto o = c.find("orientation")) setup.task.R_a = o->rotation();
+      setup.S = g.S;
+      setup.F_a = g.F_a;
+      const TaskSpace task = setup.task;
+      setup.make = [=] { return std::make_unique<SlotineLiConstrained>(model, task, ref, g, env); };
     } else if (type == "stiffness" || type == "impedance") {
       c.allowKeys({"type", "task", "orientation", "Kp", "Kv"});
       const VecX Kp = readGain(c, "Kp", m, false);
@@ -602,7 +626,7 @@ ProblemKind controlSimulateKind() {
         MatX ferr(N, m);  // the hybrid controller's signals are its sensed forces
         for (Eigen::Index k = 0; k < N; ++k)
           for (int i = 0; i < m; ++i) ferr(k, i) = (1 - setup.S[i]) * (setup.F_a[i] - sig(k, i));
-        VecX Ffinal = sig.row(N - 1).transpose();
+        VecX Ffinal = sig.row(N - 1).head(m).transpose();
         j["force"] = {{"reference", toJson(setup.F_a)}, {"final", toJson(Ffinal)},
                       {"final_error", toJson(VecX(ferr.row(N - 1).transpose()))},
                       {"rms_error", columnStatistics(ferr)["rms"]},
@@ -675,6 +699,12 @@ ProblemKind controlSimulateKind() {
         MatX wide(N, sig.cols() + 1);  // V is logged beside the signals
         wide << sig, V;
         sig = wide;
+      }
+      if (type == "slotine_li_constrained") {  // signals F (m), then α̂
+        const Eigen::Index p = sig.cols() - m;
+        j["estimates"] = {{"initial", toJson(VecX(sig.row(0).segment(m, p).transpose()))},
+                          {"final", toJson(VecX(sig.row(N - 1).segment(m, p).transpose()))},
+                          {"true", toJson(dynamicParameters(robot))}};
       }
       if (!setup.design.is_null()) j["design"] = setup.design;
       if (!setup.servo.empty()) {

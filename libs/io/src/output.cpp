@@ -47,6 +47,12 @@ bool runGnuplot(const std::filesystem::path& dir, const std::string& file, const
   return ok;
 }
 
+// The PNG terminal of every picture: cairo (gnuplot's libgd `png` terminal draws no dashes, and
+// the reference curves are dashed, DESIGN.md plot conventions), the font the `png` terminal used.
+std::string pngTerminal(int width, int height) {
+  return "set terminal pngcairo size " + std::to_string(width) + "," + std::to_string(height) + " font 'arial,12' noenhanced";
+}
+
 bool drawPlot(const std::filesystem::path& dir, const Plot& plot, const Table& table) {
   // Distinct colours (no repeats up to 8 series, DESIGN.md plot conventions).
   static const char* palette[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#17becf"};
@@ -57,7 +63,7 @@ bool drawPlot(const std::filesystem::path& dir, const Plot& plot, const Table& t
       const int y = cols[k];
       const int c = colours.empty() ? static_cast<int>(k) : colours[k];
       s << (k ? ", " : "") << quoted(data.string()) << " every ::1 using " << plot.x_column + 1 << ":" << y + 1
-        << " with lines lw 2 lc rgb '" << palette[c % 8] << "'" << (!dashed.empty() && dashed[k] ? " dt 2" : "")
+        << " with lines lw 2 lc rgb '" << palette[c % 8] << "'" << (!dashed.empty() && dashed[k] ? " dashtype 2" : "")
         << " title " << quoted(table.header.at(y));
     }
     return s.str();
@@ -75,8 +81,7 @@ bool drawPlot(const std::filesystem::path& dir, const Plot& plot, const Table& t
     script << "set ylabel " << quoted(plot.lower_ylabel) << "\n"
            << "plot " << series(plot.lower_columns, {}, {}) << "\nunset multiplot\n";
   }
-  const std::string terminal = "set terminal png size 960," + std::to_string(two ? 800 : 600) + " noenhanced";
-  return runGnuplot(dir, plot.file, terminal, script.str());
+  return runGnuplot(dir, plot.file, pngTerminal(960, two ? 800 : 600), script.str());
 }
 
 bool drawHeatMap(const std::filesystem::path& dir, const HeatMap& map) {
@@ -89,7 +94,7 @@ bool drawHeatMap(const std::filesystem::path& dir, const HeatMap& map) {
   if (std::isfinite(map.z_min)) script << "set cbrange [" << map.z_min << ":*]\n";
   script << "plot " << quoted((dir / map.table).string()) << " every ::1 using " << map.x_column + 1 << ":"
          << map.y_column + 1 << ":" << map.z_column + 1 << " with image title ''\n";
-  return runGnuplot(dir, map.file, "set terminal png size 720,600 noenhanced", script.str());
+  return runGnuplot(dir, map.file, pngTerminal(720, 600), script.str());
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 // Linearised robot dynamics: Jet Jacobians against central differences of forwardDynamics;
 // the voltage-input model against the book's single-joint formulas (5.32), (5.34) and against
 // central differences of the coupled motor + arm model.
+// spec/40 T-03 (linearisation): the Jet A, B of (5.179)/(5.182) against central differences
+// (Puma560/Planar2R/AtRest...MatchesFiniteDifferences, VoltageInputMatchesFiniteDifferencesOfTheCoupledModel).
 #include <cmath>
 #include <random>
 

@@ -1,4 +1,7 @@
 // Riccati solvers (spec/50 G, §11.1 items 7–8, REF-G1/REF-G2) and their failure diagnostics.
+// spec/40 T-17, first part: the CARE residual and stability (Care.RandomSystemsResidualAndStability)
+// and the backward iteration (G.15)–(G.19) against the CARE solution (Care.BookHamiltonianIterationAgreesWithSchur);
+// the REF-ARM2 poles and the nonlinear decay are in test_perturbation_lq_t17.cpp.
 #include <cmath>
 #include <cstdio>
 #include <functional>

@@ -85,6 +85,25 @@ TEST(Motion, AccelerationsEqualFiniteDifferencesAlongATrajectory) {  // items 23
   }
 }
 
+TEST(Motion, WorkspaceFormsEqualTheRecursionBitForBit) {
+  // jacobianDotTimesQdot(Flange) is [Θ_m; Φ_m] of the full recursion at q̈ = 0 (2.98), exactly;
+  // computeJacobianDot with one workspace reused across robots and poses equals jacobianDot exactly.
+  std::mt19937 rng(5);
+  JacobianDotData data;
+  Mat6X Jd;
+  for (const Robot& r : testRobots()) {
+    for (int trial = 0; trial < 3; ++trial) {
+      const VecX q = randomQ(r, rng), qd = randomVec(r.dof(), rng, 2.0);
+      const RecursiveKinematics rk = recursiveKinematics(r, q, qd, VecX(VecX::Zero(r.dof())));
+      Vec6 flange;
+      flange << rk.Theta[static_cast<std::size_t>(r.dof())], rk.Phi[static_cast<std::size_t>(r.dof())];
+      EXPECT_EQ((jacobianDotTimesQdot(r, q, qd, JacobianFrame::Flange) - flange).cwiseAbs().maxCoeff(), 0.0) << r.name;
+      computeJacobianDot<double>(r, data, q, qd, Jd);
+      EXPECT_EQ((Jd - jacobianDot(r, q, qd)).cwiseAbs().maxCoeff(), 0.0) << r.name;
+    }
+  }
+}
+
 TEST(Motion, BaseAccelerationPropagatesAsAUniformField) {  // optional ^0a_0 (e.g. −g)
   const Robot r = stanfordEuler();
   std::mt19937 rng(13);

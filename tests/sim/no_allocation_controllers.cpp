@@ -1,16 +1,12 @@
 // T-31 (spec/40 §7.8, RT-1): every controller's compute() performs no heap allocation once
 // constructed and warmed up, and is deterministic (the same inputs after reset() give bit-identical
 // torques). malloc is interposed (glibc) to count allocations in this binary, as in
-// tests/dynamics/test_no_allocation.cpp.
-// Not yet allocation-free: the controllers that need J̇ of the TCP (rmac through
-// jacobianDotTimesQdot, the Slotine–Li Cartesian and constrained forms through tcpJacobianDot /
-// jacobianDot), because trajkit/kinematics returns those by value (Mat6X, 11–12 allocations per
-// call); they are checked for determinism here, and their allocations are counted and printed.
+// tests/dynamics/test_no_allocation.cpp. The controllers that need J̇ of the TCP use the workspace
+// forms computeJacobianDot / tcpJacobianDot and the storage-free jacobianDotTimesQdot.
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <functional>
 #include <memory>
@@ -59,7 +55,6 @@ Reference sampledReference(const VecX& a, const VecX& b) {
 struct Case {
   const char* name;
   int dof;
-  bool allocation_free;
   std::function<std::unique_ptr<Controller>()> make;
   VecX q0;
 };
@@ -81,10 +76,10 @@ std::vector<Case> controllers() {
   const std::vector<ContactPlane> env = {wall};
   const VecX two = VecX::Constant(2, 1.0);
   std::vector<Case> cases;
-  cases.push_back({"computed_torque", 2, true, [=] { return std::make_unique<ComputedTorque>(arm, joint, 100 * two, 20 * two, 10 * two); }, q0});
-  cases.push_back({"computed_torque_multirate", 2, true, [=] { return std::make_unique<ComputedTorque>(arm, joint, 100 * two, 20 * two, 0 * two, 0.01); }, q0});
-  cases.push_back({"joint_pid", 2, true, [=] { return std::make_unique<JointPid>(arm, joint, 100 * two, 20 * two, 10 * two, true); }, q0});
-  cases.push_back({"decentralized_servo", 2, true, [=] {
+  cases.push_back({"computed_torque", 2, [=] { return std::make_unique<ComputedTorque>(arm, joint, 100 * two, 20 * two, 10 * two); }, q0});
+  cases.push_back({"computed_torque_multirate", 2, [=] { return std::make_unique<ComputedTorque>(arm, joint, 100 * two, 20 * two, 0 * two, 0.01); }, q0});
+  cases.push_back({"joint_pid", 2, [=] { return std::make_unique<JointPid>(arm, joint, 100 * two, 20 * two, 10 * two, true); }, q0});
+  cases.push_back({"decentralized_servo", 2, [=] {
                      std::vector<DcMotorParams> motors(2, DcMotorParams{2e-4, 50, 1e-4, 0, 0.05, 0.05, 1});
                      std::vector<ServoDesign> designs;
                      const Eigen::Vector2d Dbar(1.5, 0.3333);
@@ -96,14 +91,14 @@ std::vector<Case> controllers() {
                      ff.velocity = ff.acceleration = ff.load = true;
                      return std::make_unique<DecentralizedServo>(servoArm, joint, motors, designs, Dbar, ff);
                    }, q0});
-  cases.push_back({"sliding_robot", 2, true, [=] {
+  cases.push_back({"sliding_robot", 2, [=] {
                      SlidingRobotGains g;
                      g.lambda = 10;
                      g.k = 30 * two;
                      g.phi = 0.5 * two;
                      return std::make_unique<SlidingRobot>(arm, joint, g);
                    }, q0});
-  cases.push_back({"sliding_siso", 1, true, [=] {
+  cases.push_back({"sliding_siso", 1, [=] {
                      SisoSlidingOptions o;
                      o.lambda = 20;
                      o.eta = 1;
@@ -111,7 +106,7 @@ std::vector<Case> controllers() {
                      o.surface = SlidingSurface::Integral;
                      return std::make_unique<SlidingSiso>(pendulum, one, o, SlidingSisoBounds{3, 1, 4});
                    }, VecX::Constant(1, -1.0)});
-  cases.push_back({"slotine_li_joint", 2, true, [=] {
+  cases.push_back({"slotine_li_joint", 2, [=] {
                      SlotineLiGains g;
                      g.Lambda = 5 * two;
                      g.KP = 2 * two;
@@ -122,7 +117,7 @@ std::vector<Case> controllers() {
                      g.dead_zone = true;
                      return std::make_unique<SlotineLiJoint>(arm, joint, g);
                    }, q0});
-  cases.push_back({"mrac", 2, true, [=] {
+  cases.push_back({"mrac", 2, [=] {
                      MracGains g;
                      g.P_L = mracLyapunovMatrix(-two, -two, two, two);
                      g.k_u = 10;
@@ -131,15 +126,15 @@ std::vector<Case> controllers() {
                      g.k_i = 1;
                      return std::make_unique<MracNicosiaTomei>(2, joint, g);
                    }, q0});
-  cases.push_back({"rmac", 2, false, [=] { return std::make_unique<Rmac>(arm, task, cart, 20, 100); }, q0});
-  cases.push_back({"slotine_li_cartesian", 2, false, [=] {
+  cases.push_back({"rmac", 2, [=] { return std::make_unique<Rmac>(arm, task, cart, 20, 100); }, q0});
+  cases.push_back({"slotine_li_cartesian", 2, [=] {
                      SlotineLiGains g;
                      g.Lambda = 10 * two;
                      g.KD = 20 * two;
                      g.Gamma = VecX::Constant(parameterCount(arm), 0.2);
                      return std::make_unique<SlotineLiCartesian>(arm, task, cart, g);
                    }, q0});
-  cases.push_back({"slotine_li_constrained", 2, false, [=] {
+  cases.push_back({"slotine_li_constrained", 2, [=] {
                      SlotineLiConstrainedGains g;
                      g.S = Eigen::Vector2d(0, 1);
                      g.Lambda = 10 * two;
@@ -150,8 +145,8 @@ std::vector<Case> controllers() {
                      g.Kvf = 30 * two;
                      return std::make_unique<SlotineLiConstrained>(arm, task, cart, g, env);
                    }, q0});
-  cases.push_back({"impedance", 2, true, [=] { return std::make_unique<Impedance>(arm, task, cart, 500 * two, 50 * two); }, q0});
-  cases.push_back({"hybrid", 2, true, [=] {
+  cases.push_back({"impedance", 2, [=] { return std::make_unique<Impedance>(arm, task, cart, 500 * two, 50 * two); }, q0});
+  cases.push_back({"hybrid", 2, [=] {
                      HybridGains g;
                      g.S = Eigen::Vector2d(0, 1);
                      g.KP = 400 * two;
@@ -203,9 +198,7 @@ TEST(ControllerNoAllocation, ComputeIsAllocationFreeAndDeterministicT31) {
         (run == 0 ? first : second).row(k) = tau.transpose();
       }
     }
-    if (c.allocation_free) EXPECT_EQ(allocations, 0) << c.name;
-    else std::printf("%s: %.1f allocations per compute() (J-dot by value from trajkit/kinematics)\n", c.name,
-                     allocations / (2.0 * (steps - 1)));
+    EXPECT_EQ(allocations, 0) << c.name << ": " << allocations / (2.0 * (steps - 1)) << " per compute()";
     EXPECT_TRUE(first.allFinite()) << c.name;
     EXPECT_EQ((first - second).cwiseAbs().maxCoeff(), 0.0) << c.name << ": not deterministic after reset()";
     // A second instance gives the same torques too.

@@ -11,31 +11,45 @@
 
 namespace trajkit {
 
-Mat6X tcpJacobianDot(const Robot& robot, const VecX& q, const VecX& qd) {
-  const Mat6X Jm = jacobian<double>(robot, q, JacobianFrame::Reference);  // ^0J_m (flange origin, K_0)
-  const Mat6X Jdm = jacobianDot<double>(robot, q, qd);                      // d/dt ^0J_m (2.97)
+void tcpJacobianDot(const Robot& robot, const VecX& q, const VecX& qd, JacobianDotData& data, Mat6X& Jd) {
+  computeJacobianDot<double>(robot, data, q, qd, Jd);                      // d/dt ^0J_m (2.97)
+  const Mat6X& Jm = data.kin.J;                                            // ^0J_m (flange origin, K_0)
   const Vec3 r = flangeFrame(robot, q).R * robot.tool.p;                   // r = A_{0,m} p_{m,E}
   const Vec3 rd = Vec3(Jm.bottomRows<3>() * qd).cross(r);                  // ṙ = ω_m × r
   const Mat3& RB = robot.base.R;
-  Mat6X Jd(6, q.size());
   for (Eigen::Index i = 0; i < q.size(); ++i) {
-    const Vec3 w = Jm.col(i).tail<3>(), wd = Jdm.col(i).tail<3>();
-    // d/dt of the World column [R_B(v + ω × r); R_B ω] of changeJacobianFrame.
-    Jd.col(i) << RB * Vec3(Jdm.col(i).head<3>() + wd.cross(r) + w.cross(rd)), RB * wd;
+    const Vec3 w = Jm.col(i).tail<3>(), wd = Jd.col(i).tail<3>();
+    // d/dt of the World column [R_B(v + ω × r); R_B ω] of changeJacobianFrame, in place.
+    const Vec3 v = RB * Vec3(Jd.col(i).head<3>() + wd.cross(r) + w.cross(rd));
+    Jd.col(i) << v, RB * wd;
   }
+}
+
+Mat6X tcpJacobianDot(const Robot& robot, const VecX& q, const VecX& qd) {
+  JacobianDotData data(robot);
+  Mat6X Jd(6, q.size());
+  tcpJacobianDot(robot, q, qd, data, Jd);
   return Jd;
 }
 
 void fictitiousJointReferences(const Eigen::PartialPivLU<MatX>& J_lu, const MatX& Jdot, const VecX& xd_r,
+                               const VecX& xdd_r, VecX& qd_r, VecX& qdd_r, VecX& rhs) {
+  qd_r = J_lu.solve(xd_r);          // (7.50a) q̇_r = J⁻¹ ẋ_r
+  rhs.noalias() = Jdot * qd_r;
+  rhs = xdd_r - rhs;
+  qdd_r = J_lu.solve(rhs);          // (7.50a) q̈_r = J⁻¹{ẍ_r − J̇ q̇_r}
+}
+
+void fictitiousJointReferences(const Eigen::PartialPivLU<MatX>& J_lu, const MatX& Jdot, const VecX& xd_r,
                                const VecX& xdd_r, VecX& qd_r, VecX& qdd_r) {
-  qd_r = J_lu.solve(xd_r);                            // (7.50a) q̇_r = J⁻¹ ẋ_r
-  qdd_r = J_lu.solve(VecX(xdd_r - Jdot * qd_r));      // (7.50a) q̈_r = J⁻¹{ẍ_r − J̇ q̇_r}
+  VecX rhs(xdd_r.size());
+  fictitiousJointReferences(J_lu, Jdot, xd_r, xdd_r, qd_r, qdd_r, rhs);
 }
 
 SlotineLiCartesian::SlotineLiCartesian(const Robot& model, TaskSpace task, Reference reference, SlotineLiGains gains,
                                        DynamicsOptions terms)
     : model_(model), task_(std::move(task)), ref_(std::move(reference)), g_(std::move(gains)), terms_(terms),
-      kin_(model), ws_(model) {
+      kin_(model), ws_(model), jd_data_(model) {
   const int n = model_.dof(), m = task_.dim(), p = parameterCount(model_);
   if (m != n)
     throwBadInput("SlotineLiCartesian: J^-1 needs as many task rows as joints (" + std::to_string(n) + "), got " +
@@ -52,9 +66,10 @@ SlotineLiCartesian::SlotineLiCartesian(const Robot& model, TaskSpace task, Refer
   rate_ = VecX::Zero(p);
   Y_ = MatX::Zero(n, p);
   Jdot_ = MatX::Zero(m, n);
+  Jd_ = Mat6X::Zero(6, n);
   lu_ = Eigen::PartialPivLU<MatX>(n);
   zero_ = qdr_ = qddr_ = s_ = sD_ = VecX::Zero(n);
-  xa_ = xda_ = xdda_ = xdr_ = xddr_ = VecX::Zero(m);
+  xa_ = xda_ = xdda_ = xdr_ = xddr_ = rhs_ = VecX::Zero(m);
 }
 
 void SlotineLiCartesian::reset() {
@@ -73,10 +88,10 @@ void SlotineLiCartesian::compute(double t, const VecX& q, const VecX& qd, VecX& 
   evaluateTask(model_, task_, kin_, q, qd, xa_, st_);
   xdr_ = xda_ + g_.Lambda.cwiseProduct(st_.e);               // (7.48b)
   xddr_ = xdda_ + g_.Lambda.cwiseProduct(xda_ - st_.xd);     // (7.48c)
-  const Mat6X Jd = tcpJacobianDot(model_, q, qd);
-  for (int i = 0; i < task_.dim(); ++i) Jdot_.row(i) = Jd.row(task_.rows[static_cast<std::size_t>(i)]);
+  tcpJacobianDot(model_, q, qd, jd_data_, Jd_);
+  for (int i = 0; i < task_.dim(); ++i) Jdot_.row(i) = Jd_.row(task_.rows[static_cast<std::size_t>(i)]);
   lu_.compute(st_.J);
-  fictitiousJointReferences(lu_, Jdot_, xdr_, xddr_, qdr_, qddr_);  // (7.50a)
+  fictitiousJointReferences(lu_, Jdot_, xdr_, xddr_, qdr_, qddr_, rhs_);  // (7.50a)
   s_ = qdr_ - qd;                                                    // (7.50d) s̃
   slotineLiRegressor(model_, q, qd, qdr_, qddr_, ws_, scratch_, Y_, terms_);
   slotineLiLaw(Y_, theta_, s_, zero_, g_, tau, sD_, rate_);          // (7.50c), (7.50d)

@@ -13,7 +13,7 @@ SlotineLiConstrained::SlotineLiConstrained(const Robot& model, TaskSpace task, R
                                            SlotineLiConstrainedGains gains, std::vector<ContactPlane> environment,
                                            DynamicsOptions terms)
     : model_(model), task_(std::move(task)), ref_(std::move(reference)), g_(std::move(gains)),
-      env_(std::move(environment)), terms_(terms), kin_(model), ws_(model) {
+      env_(std::move(environment)), terms_(terms), kin_(model), ws_(model), jd_data_(model) {
   const char* who = "SlotineLiConstrained";
   const int n = model_.dof(), m = task_.dim(), p = parameterCount(model_);
   if (m != n)
@@ -40,6 +40,7 @@ SlotineLiConstrained::SlotineLiConstrained(const Robot& model, TaskSpace task, R
   rate_ = VecX::Zero(p);
   Y_ = MatX::Zero(n, p);
   Jdot_ = MatX::Zero(m, n);
+  Jd_ = Mat6X::Zero(6, n);
   lu_ = Eigen::PartialPivLU<MatX>(n);
   qdr_ = qddr_ = sq_ = tmp_ = VecX::Zero(n);
   xa_ = xda_ = xdda_ = xdr_ = xddr_ = integral_ = F_ = Fc_ = sx_ = VecX::Zero(m);
@@ -70,8 +71,8 @@ void SlotineLiConstrained::compute(double t, const VecX& q, const VecX& qd, VecX
     xdr_[i] = s * (xda_[i] + l * st_.e[i]);              // (7.61b); 0 in the force rows (7.58)
     xddr_[i] = s * (xdda_[i] + l * (xda_[i] - st_.xd[i]));  // (7.61c)
   }
-  const Mat6X Jd = tcpJacobianDot(model_, q, qd);
-  for (int i = 0; i < m; ++i) Jdot_.row(i) = Jd.row(task_.rows[static_cast<std::size_t>(i)]);
+  tcpJacobianDot(model_, q, qd, jd_data_, Jd_);
+  for (int i = 0; i < m; ++i) Jdot_.row(i) = Jd_.row(task_.rows[static_cast<std::size_t>(i)]);
   lu_.compute(st_.J);
   qdr_ = lu_.solve(xdr_);          // q̇_r = J⁻¹ẋ_r
   tmp_.noalias() = Jdot_ * qdr_;

@@ -16,6 +16,7 @@
 #include "trajkit/control/slotine_li.hpp"
 #include "trajkit/dynamics/options.hpp"
 #include "trajkit/dynamics/workspace.hpp"
+#include "trajkit/kinematics/motion.hpp"
 #include "trajkit/model/robot.hpp"
 
 namespace trajkit {
@@ -25,10 +26,17 @@ namespace trajkit {
 ///   J̇_v = R_B (J̇_v,m + J̇_ω,m × r + J_ω,m × (ω_m × r)),  J̇_ω = R_B J̇_ω,m,  r = A_{0,m} p_{m,E}.
 Mat6X tcpJacobianDot(const Robot& robot, const VecX& q, const VecX& qd);
 
+/// Same into Jd, with the workspace `data`: no heap allocation once data and Jd have the robot's
+/// size (the by-value form above wraps it, so both give bit-identical results).
+void tcpJacobianDot(const Robot& robot, const VecX& q, const VecX& qd, JacobianDotData& data, Mat6X& Jd);
+
 /// The fictitious joint references of (7.50a) for given ẋ_r, ẍ_r (task rows), the task
 /// Jacobian J (square) and J̇ (task rows of tcpJacobianDot).
 void fictitiousJointReferences(const Eigen::PartialPivLU<MatX>& J_lu, const MatX& Jdot, const VecX& xd_r,
                                const VecX& xdd_r, VecX& qd_r, VecX& qdd_r);
+/// Same with the scratch `rhs` (task rows) for ẍ_r − J̇ q̇_r: no heap allocation once sized.
+void fictitiousJointReferences(const Eigen::PartialPivLU<MatX>& J_lu, const MatX& Jdot, const VecX& xd_r,
+                               const VecX& xdd_r, VecX& qd_r, VecX& qdd_r, VecX& rhs);
 
 class SlotineLiCartesian final : public Controller {
  public:
@@ -62,10 +70,12 @@ class SlotineLiCartesian final : public Controller {
   DynamicsWorkspace ws_;
   TaskState st_;
   Eigen::PartialPivLU<MatX> lu_;
+  JacobianDotData jd_data_;
+  Mat6X Jd_;
   MatX Jdot_, Y_;
   RegressorScratch scratch_;
   VecX theta0_, theta_, rate_, zero_;
-  VecX xa_, xda_, xdda_, xdr_, xddr_, qdr_, qddr_, s_, sD_;
+  VecX xa_, xda_, xdda_, xdr_, xddr_, rhs_, qdr_, qddr_, s_, sD_;
   double t_prev_ = 0;
   bool started_ = false;
 };

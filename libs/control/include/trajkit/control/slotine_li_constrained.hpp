@@ -25,6 +25,7 @@
 #include "trajkit/control/slotine_li.hpp"
 #include "trajkit/dynamics/options.hpp"
 #include "trajkit/dynamics/workspace.hpp"
+#include "trajkit/kinematics/motion.hpp"
 #include "trajkit/model/robot.hpp"
 
 namespace trajkit {
@@ -69,6 +70,8 @@ class SlotineLiConstrained final : public Controller {
   DynamicsWorkspace ws_;
   TaskState st_;
   Eigen::PartialPivLU<MatX> lu_;
+  JacobianDotData jd_data_;
+  Mat6X Jd_;
   MatX Jdot_, Y_;
   RegressorScratch scratch_;
   VecX theta0_, theta_, rate_;

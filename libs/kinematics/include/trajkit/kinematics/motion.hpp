@@ -47,6 +47,27 @@ template <class S>
 LinkMotionT<S> directKinematics(const Robot& robot, const VecXT<S>& q, const VecXT<S>& qd, const VecXT<S>& qdd,
                                 int i = -1);
 
+/// Workspace of computeJacobianDot (Pinocchio's Data): T_{0,i} and ^0J_m in `kin`, the joint
+/// axes in K_0. Build it once per robot; it is resized when the robot's number of joints differs.
+template <class S>
+struct JacobianDotDataT {
+  JacobianDotDataT() = default;
+  explicit JacobianDotDataT(const Robot& robot) { resize(robot.dof()); }
+  void resize(int dof) {
+    kin.resize(dof);
+    axes.assign(dof, JointAxisT<S>{Vec3T<S>::Zero(), Vec3T<S>::Zero(), true});
+  }
+  KinematicsDataT<S> kin;
+  std::vector<JointAxisT<S>> axes;  ///< u_j and a point o_j on it, in K_0
+};
+using JacobianDotData = JacobianDotDataT<double>;
+
+/// jacobianDot into Jd (resized to 6×m, a no-op when it already is); no heap allocation once
+/// data and Jd have the robot's size. Leaves ^0J_m in data.kin.J and T_{0,i} in data.kin.oMi.
+template <class S>
+void computeJacobianDot(const Robot& robot, JacobianDotDataT<S>& data, const JointRef<S>& q, const JointRef<S>& qd,
+                        Mat6XT<S>& Jd);
+
 /// d/dt ^0J_m, element by element, in the fixed frame K_0 (the matrix ^0J'_m of (2.97)), from
 /// u̇ = ω_{i−1} × u for the joint axes and the velocities of the points they pass through.
 template <class S>
@@ -56,7 +77,7 @@ Mat6XT<S> jacobianDot(const Robot& robot, const VecXT<S>& q, const VecXT<S>& qd)
 /// that [a; ε] = J q̈ + jacobianDotTimesQdot(...) (2.102):
 ///   Reference: ^0J'_m q̇ (2.97);  Flange: [^mΩ' + (^mΓq̇) × ^mΩ; ^mΓ'] q̇ = [Θ_m; Φ_m] (2.98);
 ///   World / Tool: the TCP, by the rigid-body rule (B.26)/(2.105) with ε_E = ε_m.
-/// Computed by the recursion of §9 with q̈ = 0.
+/// Computed by the link-motion part of the recursion of §9 with q̈ = 0; no heap allocation.
 template <class S>
 Vec6T<S> jacobianDotTimesQdot(const Robot& robot, const VecXT<S>& q, const VecXT<S>& qd,
                               JacobianFrame frame = JacobianFrame::Reference);

@@ -16,6 +16,40 @@ void checkMotionInputs(const Robot& robot, const VecXT<S>& q, const VecXT<S>& qd
   if (qdd) checkJointVector(robot, qdd->size());
 }
 
+/// The constant-per-instant quantities of joint i in the recursion of §9: A_{i−1,i}⁻¹, p_{i−1,i},
+/// ^i t_{i−1} and ^i d_{i−1} (2.8), (2.9), §3.4.
+template <class S>
+struct JointStepT {
+  Mat3T<S> At;
+  Vec3T<S> p, ti, di;
+};
+
+template <class S>
+JointStepT<S> jointStep(const DHJoint& joint, const S& q) {
+  const FrameT<S> T = dhTransform(joint, q);  // T_{i−1,i}: A, p
+  const JointAxisT<S> axis = jointAxis(joint, T);
+  JointStepT<S> st;
+  st.At = T.R.transpose();  // A_{i−1,i}⁻¹
+  st.p = T.p;
+  // ^i t_{i−1} = A⁻¹ κ t_{i−1},  ^i d_{i−1} = A⁻¹{(1−κ) t + κ t × (p − point)}   (2.8), (2.9), §3.4
+  st.ti = axis.revolute ? Vec3T<S>(st.At * axis.t) : Vec3T<S>(Vec3T<S>::Zero());
+  st.di = st.At * jointPointVelocity(axis, st.p);
+  return st;
+}
+
+/// Motion of link i from that of link i−1 (2.118)–(2.121).
+template <class S>
+void propagateLinkMotion(const JointStepT<S>& st, const LinkMotionT<S>& prev, const S& qdi, const S& qddi,
+                         LinkMotionT<S>& cur) {
+  const Mat3T<S>& At = st.At;
+  const Vec3T<S>&p = st.p, &ti = st.ti, &di = st.di;
+  cur.omega = At * prev.omega + ti * qdi;                                                    // (2.118), (2.124)
+  cur.epsilon = At * prev.epsilon + ti * qddi + cur.omega.cross(ti * qdi);                   // (2.119)
+  cur.v = At * (prev.v + prev.omega.cross(p)) + di * qdi;                                    // (2.120)
+  cur.a = At * (prev.a + prev.epsilon.cross(p) + prev.omega.cross(prev.omega.cross(p))) +
+          S(2) * cur.omega.cross(di * qdi) - (ti * qdi).cross(di * qdi) + di * qddi;         // (2.121)
+}
+
 }  // namespace detail
 
 template <class S>
@@ -32,23 +66,13 @@ RecursiveKinematicsT<S> recursiveKinematics(const Robot& robot, const VecXT<S>& 
   r.link[0].a = base_acceleration;  // fixed base; ^0a_0 optional (e.g. −g)
   r.Theta[0] = base_acceleration;   // so that ^0a_0 = Ω_0 q̈ + Θ_0 holds too
   for (int i = 1; i <= m; ++i) {
-    const DHJoint& joint = robot.joints[i - 1];
-    const FrameT<S> T = dhTransform(joint, q[i - 1]);  // T_{i−1,i}: A, p
-    const Mat3T<S> At = T.R.transpose();               // A_{i−1,i}⁻¹
-    const Vec3T<S>& p = T.p;
-    const JointAxisT<S> axis = jointAxis(joint, T);
-    // ^i t_{i−1} = A⁻¹ κ t_{i−1},  ^i d_{i−1} = A⁻¹{(1−κ) t + κ t × (p − point)}   (2.8), (2.9), §3.4
-    const Vec3T<S> ti = axis.revolute ? Vec3T<S>(At * axis.t) : Vec3T<S>(Vec3T<S>::Zero());
-    const Vec3T<S> di = At * jointPointVelocity(axis, p);
+    const detail::JointStepT<S> st = detail::jointStep(robot.joints[i - 1], q[i - 1]);
+    const Mat3T<S>& At = st.At;
+    const Vec3T<S>&p = st.p, &ti = st.ti, &di = st.di;
     const LinkMotionT<S>& prev = r.link[i - 1];
     LinkMotionT<S>& cur = r.link[i];
-    const S qdi = qd[i - 1], qddi = qdd[i - 1];
-
-    cur.omega = At * prev.omega + ti * qdi;                                                    // (2.118), (2.124)
-    cur.epsilon = At * prev.epsilon + ti * qddi + cur.omega.cross(ti * qdi);                   // (2.119)
-    cur.v = At * (prev.v + prev.omega.cross(p)) + di * qdi;                                    // (2.120)
-    cur.a = At * (prev.a + prev.epsilon.cross(p) + prev.omega.cross(prev.omega.cross(p))) +
-            S(2) * cur.omega.cross(di * qdi) - (ti * qdi).cross(di * qdi) + di * qddi;         // (2.121)
+    const S qdi = qd[i - 1];
+    detail::propagateLinkMotion(st, prev, qdi, S(qdd[i - 1]), cur);  // (2.118)–(2.121)
 
     for (int j = 0; j < i - 1; ++j) {
       const Vec3T<S> g = r.Gamma[i - 1].col(j);
@@ -87,20 +111,24 @@ LinkMotionT<S> directKinematics(const Robot& robot, const VecXT<S>& q, const Vec
 }
 
 template <class S>
-Mat6XT<S> jacobianDot(const Robot& robot, const VecXT<S>& q, const VecXT<S>& qd) {
-  detail::checkMotionInputs<S>(robot, q, qd, nullptr);
+void computeJacobianDot(const Robot& robot, JacobianDotDataT<S>& data, const JointRef<S>& q, const JointRef<S>& qd,
+                        Mat6XT<S>& Jd) {
+  checkJointVector(robot, q.size());
+  checkJointVector(robot, qd.size());
   const int m = robot.dof();
-  const std::vector<FrameT<S>> T = linkFrames(robot, q);  // T_{0,i}
+  if (static_cast<int>(data.axes.size()) != m) data.resize(m);
+  // ^0J_m, leaving T_{0,i} in data.kin.oMi.
+  computeJacobian(robot, data.kin, q, JacobianFrame::Reference, data.kin.J);
+  const std::vector<FrameT<S>>& T = data.kin.oMi;
   // Axis u_j and a point o_j on it in K_0 (§3.4); both are fixed in link j−1.
-  std::vector<JointAxisT<S>> ax(m);
+  std::vector<JointAxisT<S>>& ax = data.axes;
   for (int j = 0; j < m; ++j) {
-    const JointAxisT<S> local = jointAxis(robot.joints[j], dhTransform(robot.joints[j], q[j]));
+    const JointAxisT<S> local = jointAxis(robot.joints[j], dhTransform(robot.joints[j], S(q[j])));
     ax[j] = {T[j].R * local.t, T[j] * local.point, local.revolute};
   }
-  const Mat6XT<S> J = jacobian(robot, q, JacobianFrame::Reference);
-  const Vec3T<S> vm = J.template topRows<3>() * qd;  // velocity of O_m
+  const Vec3T<S> vm = data.kin.J.template topRows<3>() * qd;  // velocity of O_m
   const Vec3T<S>& pm = T[m].p;
-  Mat6XT<S> Jd = Mat6XT<S>::Zero(6, m);
+  Jd.setZero(6, m);
   Vec3T<S> omega = Vec3T<S>::Zero();  // ω_{j−1} of link j−1 in K_0
   for (int j = 0; j < m; ++j) {
     const JointAxisT<S>& a = ax[j];
@@ -115,6 +143,14 @@ Mat6XT<S> jacobianDot(const Robot& robot, const VecXT<S>& q, const VecXT<S>& qd)
     }
     if (a.revolute) omega += a.t * qd[j];
   }
+}
+
+template <class S>
+Mat6XT<S> jacobianDot(const Robot& robot, const VecXT<S>& q, const VecXT<S>& qd) {
+  detail::checkMotionInputs<S>(robot, q, qd, nullptr);
+  JacobianDotDataT<S> data(robot);
+  Mat6XT<S> Jd(6, robot.dof());
+  computeJacobianDot(robot, data, q, qd, Jd);
   return Jd;
 }
 
@@ -122,8 +158,13 @@ template <class S>
 Vec6T<S> jacobianDotTimesQdot(const Robot& robot, const VecXT<S>& q, const VecXT<S>& qd, JacobianFrame frame) {
   detail::checkMotionInputs<S>(robot, q, qd, nullptr);
   const int m = robot.dof();
-  const RecursiveKinematicsT<S> rk = recursiveKinematics(robot, q, qd, VecXT<S>(VecXT<S>::Zero(m)));
-  const LinkMotionT<S>& fl = rk.link[m];  // ^m quantities with q̈ = 0: a = Θ_m, ε = Φ_m
+  // The link-motion part of the recursion (2.118)–(2.121) with q̈ = 0 (no Γ, Ω storage, so no
+  // heap allocation): ^m quantities a = Θ_m, ε = Φ_m.
+  LinkMotionT<S> fl;
+  for (int i = 1; i <= m; ++i) {
+    const LinkMotionT<S> prev = fl;
+    detail::propagateLinkMotion(detail::jointStep(robot.joints[i - 1], q[i - 1]), prev, qd[i - 1], S(0), fl);
+  }
   const FrameT<S> T0m = flangeFrame(robot, q);
   Vec6T<S> out;
   switch (frame) {

@@ -7,12 +7,18 @@
 #include <chrono>
 #include <memory>
 
+#include "trajkit/control/decentralized_servo.hpp"
 #include "trajkit/control/force_control.hpp"
+#include "trajkit/control/free_motion.hpp"
 #include "trajkit/control/joint_control.hpp"
+#include "trajkit/control/mrac.hpp"
 #include "trajkit/control/slotine_li.hpp"
+#include "trajkit/control/slotine_li_cartesian.hpp"
+#include "trajkit/control/slotine_li_constrained.hpp"
 #include "trajkit/dynamics/regressor.hpp"
 #include "trajkit/io/robot_file.hpp"
 #include "trajkit/kinematics/forward.hpp"
+#include "trajkit/sim/lq_tracking.hpp"
 #include "trajkit/sim/simulate.hpp"
 
 namespace trajkit {
@@ -78,6 +84,91 @@ std::unique_ptr<Controller> make(const std::string& type) {
     return std::make_unique<SlotineLiJoint>(puma(), jointReference(), g);
   }
   if (type == "impedance") return std::make_unique<Impedance>(puma(), task6(), cartesianReference(), 2000 * six, 100 * six);
+  if (type == "stiffness") return std::make_unique<Impedance>(puma(), task6(), cartesianReference(), 2000 * six, VecX::Zero(6));
+  if (type == "decentralized_servo") {  // as control.simulate builds it (motors of the robot file)
+    std::vector<DcMotorParams> motors;
+    for (const Actuator& a : puma().actuators) motors.push_back({a.Jm, std::abs(a.G), a.B, 0.0, 0.1, 0.1, 1.0});
+    MatX qs(101, 6);
+    VecX a(6), ad(6), add(6);
+    const Reference ref = jointReference();
+    for (int k = 0; k <= 100; ++k) {
+      ref.evaluate(0.1 * k, a, ad, add);
+      qs.row(k) = a.transpose();
+    }
+    const VecX Dbar = meanInertiaDiagonal(puma(), qs);
+    std::vector<ServoDesign> designs;
+    for (int i = 0; i < 6; ++i) {
+      const DcMotorParams& m = motors[static_cast<std::size_t>(i)];
+      const double Ts = m.Theta + Dbar[i] / (m.nu * m.nu);
+      designs.push_back(designServo(m, Dbar[i], 10, Ts, Ts));
+    }
+    ServoFeedforward ff;
+    ff.velocity = ff.acceleration = ff.load = true;
+    return std::make_unique<DecentralizedServo>(puma(), ref, motors, designs, Dbar, ff);
+  }
+  if (type == "sliding_robot") {
+    SlidingRobotGains g;
+    g.lambda = 20;
+    g.k = 5 * six;
+    g.phi = 0.05 * six;
+    return std::make_unique<SlidingRobot>(puma(), jointReference(), g);
+  }
+  if (type == "perturbation_lq") {  // designed along the 10 s reference at 1 kHz, Q = diag(1e4 I, 1e2 I), R = I
+    static const std::shared_ptr<LqTrackingDesign> design = [] {
+      LqTrackingReference lr;
+      const int N = 10000;
+      lr.t.resize(N + 1);
+      lr.q.resize(N + 1, 6);
+      lr.qd.resize(N + 1, 6);
+      lr.qdd.resize(N + 1, 6);
+      VecX a(6), ad(6), add(6);
+      const Reference ref = jointReference();
+      for (int k = 0; k <= N; ++k) {
+        lr.t[k] = 1e-3 * k;
+        ref.evaluate(lr.t[k], a, ad, add);
+        lr.q.row(k) = a.transpose();
+        lr.qd.row(k) = ad.transpose();
+        lr.qdd.row(k) = add.transpose();
+      }
+      VecX w(12);
+      w << VecX::Constant(6, 1e4), VecX::Constant(6, 1e2);
+      LqTrackingOptions lo;
+      lo.dynamics.friction = false;
+      return std::make_shared<LqTrackingDesign>(
+          designLqTracking(puma(), lr, 1e-3, MatX(w.asDiagonal()), MatX::Identity(6, 6), MatX(), lo));
+    }();
+    return std::make_unique<LqTrackingController>(*design);
+  }
+  if (type == "mrac") {
+    MracGains g;
+    g.P_L = mracLyapunovMatrix(-six, -six, six, six);
+    g.k_u = 10;
+    g.k_d1 = 1;
+    g.k_d3 = 5;
+    g.k_i = 1;
+    return std::make_unique<MracNicosiaTomei>(6, jointReference(), g);
+  }
+  if (type == "rmac") return std::make_unique<Rmac>(puma(), task6(), cartesianReference(), 20, 100);
+  if (type == "slotine_li_cartesian") {
+    SlotineLiGains g;
+    g.Lambda = 10 * six;
+    g.KD = 20 * six;
+    g.Gamma = VecX::Constant(parameterCount(puma()), 1.0);
+    return std::make_unique<SlotineLiCartesian>(puma(), task6(), cartesianReference(), g);
+  }
+  if (type == "slotine_li_constrained") {
+    SlotineLiConstrainedGains g;
+    g.S = six;
+    g.S[2] = 0;
+    g.Lambda = 10 * six;
+    g.KD = 20 * six;
+    g.Gamma = VecX::Constant(parameterCount(puma()), 1.0);
+    g.F_a = VecX::Zero(6);
+    g.F_a[2] = -10;
+    g.KPF = 0.5 * six;
+    g.Kvf = 100 * six;
+    return std::make_unique<SlotineLiConstrained>(puma(), task6(), cartesianReference(), g, table());
+  }
   HybridGains g;
   g.S = six;
   g.S[2] = 0;
@@ -93,23 +184,28 @@ std::unique_ptr<Controller> make(const std::string& type) {
   return std::make_unique<HybridPositionForce>(puma(), task6(), cartesianReference(), g, table());
 }
 
-const char* kTypes[] = {"computed_torque", "joint_pid", "slotine_li_joint", "impedance", "hybrid"};
+const char* kTypes[] = {"computed_torque", "joint_pid", "slotine_li_joint", "impedance", "hybrid",
+                        "stiffness", "decentralized_servo", "sliding_robot", "perturbation_lq", "mrac",
+                        "rmac", "slotine_li_cartesian", "slotine_li_constrained"};
 
-// µs per compute() at a fixed state (time advancing by 1 ms per call).
+// µs per compute() at a fixed state (time advancing by 1 ms per call, restarting after 10 s).
 void BM_ControllerCompute(benchmark::State& state) {
   std::unique_ptr<Controller> c = make(kTypes[state.range(0)]);
   state.SetLabel(kTypes[state.range(0)]);
   c->reset();
   const VecX q = start(), qd = VecX::Constant(6, 0.1);
   VecX tau = VecX::Zero(6);
-  double t = 0;
+  long k = 0;
   for (auto _ : state) {
-    c->compute(t, q, qd, tau);
+    if (k == 10000) {  // stay inside the 10 s reference (and the LQ design's horizon)
+      k = 0;
+      c->reset();
+    }
+    c->compute(1e-3 * static_cast<double>(k++), q, qd, tau);
     benchmark::DoNotOptimize(tau.data());
-    t += 1e-3;
   }
 }
-BENCHMARK(BM_ControllerCompute)->DenseRange(0, 4)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ControllerCompute)->DenseRange(0, 12)->Unit(benchmark::kMicrosecond);
 
 // A 10 s closed loop at 1 kHz (RK4, one step per control period); counter sim_s_per_wall_s.
 void BM_ClosedLoop10s(benchmark::State& state) {
@@ -120,7 +216,7 @@ void BM_ClosedLoop10s(benchmark::State& state) {
   o.integrator = Integrator::RK4;
   o.control_period = 1e-3;
   o.step = 1e-3;
-  if (type == "hybrid") o.environment = table();
+  if (type == "hybrid" || type == "stiffness" || type == "slotine_li_constrained") o.environment = table();
   SimulationInput in;
   in.q0 = start();
   in.qd0 = VecX::Zero(6);
@@ -134,9 +230,8 @@ void BM_ClosedLoop10s(benchmark::State& state) {
   }
   state.counters["sim_s_per_wall_s"] = 10.0 * static_cast<double>(state.iterations()) / wall;
 }
-// Slotine–Li (type 2) is left out of the closed loop: with Γ = I on the puma560's 84 standard
-// parameters the adaptation destabilises the loop within milliseconds (gains not tuned).
-BENCHMARK(BM_ClosedLoop10s)->Arg(0)->Arg(1)->Arg(3)->Arg(4)->Unit(benchmark::kMillisecond)->Iterations(1);
+// A loop that fails (e.g. the untuned adaptive laws) is reported as an error, not timed.
+BENCHMARK(BM_ClosedLoop10s)->DenseRange(0, 12)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 }  // namespace trajkit

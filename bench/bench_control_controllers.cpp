@@ -71,6 +71,23 @@ std::vector<ContactPlane> table() {
   return {c};
 }
 
+// Γ of the puma560 Slotine–Li reference problems: 1 per link parameter, 1e5 per rotor inertia
+// (its regressor column carries G² ≈ 4000; a unit Γ there diverges within milliseconds).
+VecX slotineGamma() {
+  VecX g = VecX::Ones(parameterCount(puma()));
+  for (int i = 0; i < 6; ++i) g[60 + 4 * i] = 1e5;
+  return g;
+}
+
+// The Slotine–Li laws run with friction off in model and plant (the regressor (7.25) has none).
+bool frictionFree(const std::string& type) { return type.rfind("slotine_li", 0) == 0; }
+
+DynamicsOptions noFriction() {
+  DynamicsOptions d;
+  d.friction = false;
+  return d;
+}
+
 std::unique_ptr<Controller> make(const std::string& type) {
   const VecX six = VecX::Constant(6, 1.0);
   if (type == "computed_torque") return std::make_unique<ComputedTorque>(puma(), jointReference(), 100 * six, 20 * six, VecX::Zero(6));
@@ -80,8 +97,8 @@ std::unique_ptr<Controller> make(const std::string& type) {
     g.Lambda = 10 * six;
     g.KP = VecX::Zero(6);
     g.KD = 20 * six;
-    g.Gamma = VecX::Constant(parameterCount(puma()), 1.0);
-    return std::make_unique<SlotineLiJoint>(puma(), jointReference(), g);
+    g.Gamma = slotineGamma();
+    return std::make_unique<SlotineLiJoint>(puma(), jointReference(), g, noFriction());
   }
   if (type == "impedance") return std::make_unique<Impedance>(puma(), task6(), cartesianReference(), 2000 * six, 100 * six);
   if (type == "stiffness") return std::make_unique<Impedance>(puma(), task6(), cartesianReference(), 2000 * six, VecX::Zero(6));
@@ -153,8 +170,8 @@ std::unique_ptr<Controller> make(const std::string& type) {
     SlotineLiGains g;
     g.Lambda = 10 * six;
     g.KD = 20 * six;
-    g.Gamma = VecX::Constant(parameterCount(puma()), 1.0);
-    return std::make_unique<SlotineLiCartesian>(puma(), task6(), cartesianReference(), g);
+    g.Gamma = slotineGamma();
+    return std::make_unique<SlotineLiCartesian>(puma(), task6(), cartesianReference(), g, noFriction());
   }
   if (type == "slotine_li_constrained") {
     SlotineLiConstrainedGains g;
@@ -162,12 +179,12 @@ std::unique_ptr<Controller> make(const std::string& type) {
     g.S[2] = 0;
     g.Lambda = 10 * six;
     g.KD = 20 * six;
-    g.Gamma = VecX::Constant(parameterCount(puma()), 1.0);
+    g.Gamma = slotineGamma();
     g.F_a = VecX::Zero(6);
     g.F_a[2] = -10;
     g.KPF = 0.5 * six;
     g.Kvf = 100 * six;
-    return std::make_unique<SlotineLiConstrained>(puma(), task6(), cartesianReference(), g, table());
+    return std::make_unique<SlotineLiConstrained>(puma(), task6(), cartesianReference(), g, table(), noFriction());
   }
   HybridGains g;
   g.S = six;
@@ -217,6 +234,7 @@ void BM_ClosedLoop10s(benchmark::State& state) {
   o.control_period = 1e-3;
   o.step = 1e-3;
   if (type == "hybrid" || type == "stiffness" || type == "slotine_li_constrained") o.environment = table();
+  if (frictionFree(type)) o.dynamics = noFriction();
   SimulationInput in;
   in.q0 = start();
   in.qd0 = VecX::Zero(6);

@@ -20,6 +20,9 @@
 #include "trajkit/core/error.hpp"
 #include "trajkit/dynamics/crba.hpp"
 #include "trajkit/control/mrac.hpp"
+#include "trajkit/control/opspace_constrained.hpp"
+#include "trajkit/control/opspace_free.hpp"
+#include "trajkit/control/opspace_redundant.hpp"
 #include "trajkit/sim/signal_recorder.hpp"
 #include "trajkit/dynamics/regressor.hpp"
 #include "trajkit/kinematics/jacobian.hpp"
@@ -31,7 +34,8 @@ namespace {
 
 // The controller types of spec/40 §9 this kind runs, by family.
 const std::vector<std::string> kJointTypes = {"decentralized_servo", "computed_torque", "joint_pid", "sliding_robot", "perturbation_lq", "slotine_li_joint", "mrac"};
-const std::vector<std::string> kCartesianTypes = {"rmac", "slotine_li_cartesian", "stiffness", "impedance", "hybrid"};
+const std::vector<std::string> kCartesianTypes = {"rmac", "slotine_li_cartesian", "stiffness", "impedance", "hybrid",
+                                                  "opspace_free", "opspace_constrained", "opspace_redundant"};
 
 bool isCartesian(const std::string& type) {
   return std::find(kCartesianTypes.begin(), kCartesianTypes.end(), type) != kCartesianTypes.end();
@@ -175,6 +179,14 @@ std::string requireKnownType(const Value& tv) {
   return type;
 }
 
+// What result.json reports of an operational-space controller (spec/40 §3.6).
+struct OpspaceReport {
+  bool active = false;
+  double v_max = 0;         // > 0: goal-only motion (6.89)–(6.91)
+  double eps = 0;           // the singular region D_eps (6.128); 0: off
+  Eigen::Index signal = 0;  // the column of the controller signal "eta" (then w, singular)
+};
+
 struct ControllerSetup {
   std::string type;
   double control_period = 1e-3, duration = 0;  // inputs of the designs that sample the reference
@@ -186,6 +198,7 @@ struct ControllerSetup {
   std::vector<ServoDesign> servo;  // decentralized servo: the designs
   VecX Dbar;
   nlohmann::json design;    // what the controller's design computed (written as result.json "design")
+  OpspaceReport opspace;    // operational-space controllers
 };
 
 /// The robust term (7.42) and dead zone (7.46) keys shared by both Slotine–Li forms.
@@ -194,6 +207,74 @@ void readSlotineLiRobust(const Value& c, int n, SlotineLiGains& g) {
   if (c.has("phi")) g.phi = readGain(c, "phi", n, true);
   g.dead_zone = c.has("dead_zone") && c.at("dead_zone", "").boolean();
   if (g.dead_zone && g.phi.size() == 0) c.at("dead_zone", "").fail("the adaptation dead zone needs the layer widths 'phi'");
+}
+
+/// The operational-space family (spec/40 §3.6, §9): opspace_free (6.86)–(6.92),
+/// opspace_constrained (6.101), opspace_redundant (6.123); setup.task is read already.
+void readOpspace(const Value& c, const std::string& type, const Robot& model, const Reference& ref,
+                 const std::vector<ContactPlane>& env, int n, ControllerSetup& setup) {
+  const bool constrained = type == "opspace_constrained", redundant = type == "opspace_redundant";
+  std::vector<std::string> keys = {"type", "task", "orientation", "Kp", "Kv", "Ki", "v_max", "singular_eps", "kv_stab"};
+  if (constrained)
+    for (const char* k : {"S", "Kvf", "KPF", "KIF", "lim", "F_a", "impact_duration"}) keys.emplace_back(k);
+  c.allowKeys(keys);
+  const int m = setup.task.dim();
+  const Value where = c.has("task") ? c.at("task", "") : c;
+  if (redundant && m >= n)
+    where.fail("opspace_redundant needs fewer task axes than joints (" + std::to_string(n) + "), got " + std::to_string(m) +
+               " (as many: opspace_free or opspace_constrained)");
+  if (!redundant && m != n)
+    where.fail(type + " is the non-redundant method: as many task axes as joints (" + std::to_string(n) + "), got " +
+               std::to_string(m) + (m < n ? " (fewer: opspace_redundant)" : ""));
+  if (constrained && env.empty()) c.fail("opspace_constrained needs an 'environment' to push against (and to sense the force)");
+  OpspaceMotionGains g;
+  g.Kp = readGain(c, "Kp", m, false);
+  g.Kv = readGain(c, "Kv", m, false);
+  if (c.has("v_max")) {
+    g.v_max = c.at("v_max", "the speed limit of the goal-only motion (6.91), m/s").positive();
+    if (c.has("Ki")) c.at("Ki", "").fail("the goal-only motion (6.89) has no integral gain; drop 'Ki' or 'v_max'");
+  } else {
+    g.Ki = readGain(c, "Ki", m, true, 0.0);
+  }
+  OpspaceSingularRegion sr;
+  double kv_stab = 0;
+  if (c.has("kv_stab")) kv_stab = c.at("kv_stab", "the null-space damping k_v,stab > 0 (6.120)").positive();
+  if (c.has("singular_eps")) {
+    sr.eps = c.at("singular_eps", "the singular region |det J| <= eps (6.128)").positive();
+    if (!c.has("kv_stab")) c.at("singular_eps", "").fail("the singular region damps the singular direction: give 'kv_stab' (6.120)");
+    sr.kv_stab = kv_stab;
+  } else if (redundant && !c.has("kv_stab")) {
+    c.at("kv_stab", "the null-space damping k_v,stab > 0 of (6.120)");  // fails: missing
+  } else if (!redundant && c.has("kv_stab")) {
+    c.at("kv_stab", "").fail("kv_stab damps the null space of a redundant robot or the singular direction inside 'singular_eps'; give 'singular_eps' too");
+  }
+  if (redundant)
+    for (int i = 0; i < m; ++i)
+      if (kv_stab > g.Kv[i])
+        c.at("kv_stab", "").fail("expected kv_stab <= Kv (D of (6.125) is positive definite for k_v >= k_v,stab > 0)");
+  if (auto o = c.find("orientation")) setup.task.R_a = o->rotation();
+  setup.opspace = {true, g.v_max, sr.eps, constrained ? m : 0};
+  const TaskSpace task = setup.task;
+  if (type == "opspace_free") {
+    setup.make = [=] { return std::make_unique<OpspaceFree>(model, task, ref, g, sr); };
+  } else if (redundant) {
+    setup.make = [=] { return std::make_unique<OpspaceRedundant>(model, task, ref, g, kv_stab, sr); };
+  } else {
+    OpspaceForceGains f;
+    const Value sv = c.at("S", "the selection per task axis: 1 motion, 0 force (6.76)-(6.78)");
+    f.S = sv.vector(m);
+    for (int i = 0; i < m; ++i)
+      if (f.S[i] != 0 && f.S[i] != 1) sv.fail("expected 0 (force) or 1 (motion) per task axis");
+    f.Kvf = readGain(c, "Kvf", m, true, 0.0);
+    f.KPF = readGain(c, "KPF", m, true, 0.0);
+    f.KIF = readGain(c, "KIF", m, true, 0.0);
+    f.lim = readGain(c, "lim", m, false, std::numeric_limits<double>::infinity());
+    f.F_a = c.at("F_a", "the force reference per task axis (robot on environment), N").vector(m);
+    if (c.has("impact_duration")) f.impact_duration = c.at("impact_duration", "the impact transient in s (F*_aktiv = 0)").nonNegative();
+    setup.S = f.S;
+    setup.F_a = f.F_a;
+    setup.make = [=] { return std::make_unique<OpspaceConstrained>(model, task, ref, g, f, env, sr); };
+  }
 }
 
 ControllerSetup readController(const Value& c, const Robot& model, const Reference& ref, double model_period,
@@ -409,6 +490,8 @@ ControllerSetup readController(const Value& c, const Robot& model, const Referen
       if (auto o = c.find("orientation")) setup.task.R_a = o->rotation();
       const TaskSpace task = setup.task;
       setup.make = [=] { return std::make_unique<Impedance>(model, task, ref, Kp, Kv); };
+    } else if (type.rfind("opspace_", 0) == 0) {
+      readOpspace(c, type, model, ref, env, n, setup);
     } else {  // hybrid
       c.allowKeys({"type", "task", "orientation", "S", "KP", "KD", "KI", "KPF", "KIF", "lim", "Kvf", "F_a"});
       if (m != n)
@@ -441,6 +524,44 @@ ControllerSetup readController(const Value& c, const Robot& model, const Referen
 nlohmann::json errorStatistics(const MatX& e) {
   const nlohmann::json s = columnStatistics(e);
   return {{"max_abs_error", s["max_abs"]}, {"rms_error", s["rms"]}};
+}
+
+/// result.json "opspace": the singularity measure w (6.128) and the samples inside D_eps; for
+/// the goal-only motion (6.89)–(6.91) the task speed against v_max, the deviation from the
+/// straight line x(0) → goal (the reference at the end) and the final distance (position axes).
+nlohmann::json opspaceReport(const ControllerSetup& setup, const MatX& sig, const MatX& x, const MatX& xdot, const MatX& xref) {
+  const OpspaceReport& r = setup.opspace;
+  const Eigen::Index N = sig.rows(), c0 = r.signal;
+  nlohmann::json op;
+  op["singularity_measure"] = {{"min", sig.col(c0 + 1).minCoeff()}, {"max", sig.col(c0 + 1).maxCoeff()},
+                               {"final", sig(N - 1, c0 + 1)}};
+  if (r.eps > 0) {
+    const Eigen::Index inside = (sig.col(c0 + 2).array() > 0.5).count();
+    op["singular_region"] = {{"eps", r.eps}, {"samples_inside", inside},
+                             {"note", "inside D_eps the singular direction is damped, not tracked"}};
+  }
+  if (r.v_max > 0) {
+    std::vector<Eigen::Index> pos;
+    for (std::size_t i = 0; i < setup.task.rows.size(); ++i)
+      if (setup.task.rows[i] < 3) pos.push_back(static_cast<Eigen::Index>(i));
+    auto positions = [&](const MatX& M, Eigen::Index k) {
+      VecX v(static_cast<Eigen::Index>(pos.size()));
+      for (std::size_t i = 0; i < pos.size(); ++i) v[static_cast<Eigen::Index>(i)] = M(k, pos[i]);
+      return v;
+    };
+    const VecX x0 = positions(x, 0), goal = positions(xref, N - 1);
+    const VecX d = (goal - x0).normalized();
+    double max_speed = 0, max_dev = 0;
+    for (Eigen::Index k = 0; k < N; ++k) {
+      max_speed = std::max(max_speed, positions(xdot, k).norm());
+      const VecX dx = positions(x, k) - x0;
+      max_dev = std::max(max_dev, (dx - dx.dot(d) * d).norm());
+    }
+    op["goal_only"] = {{"v_max", r.v_max}, {"max_speed", max_speed}, {"speed_within_limit", max_speed <= r.v_max * (1 + 1e-6)},
+                       {"max_line_deviation", max_dev}, {"final_distance", (goal - positions(x, N - 1)).norm()},
+                       {"min_eta", sig.col(c0).minCoeff()}};
+  }
+  return op;
 }
 
 }  // namespace
@@ -522,7 +643,7 @@ ProblemKind controlSimulateKind() {
       const Eigen::Index N = log.size();
       const int m = cartesian ? setup.task.dim() : n;
       // Reference and error per log row.
-      MatX xref(N, m), x(N, m), err(N, m);
+      MatX xref(N, m), x(N, m), err(N, m), xdot(cartesian ? N : 0, m);
       {
         VecX a(ref->dim()), ad(ref->dim()), add(ref->dim());
         KinematicsData kin(robot);
@@ -536,6 +657,7 @@ ProblemKind controlSimulateKind() {
               if (setup.task.rows[static_cast<std::size_t>(i)] >= 3) a[i] = 0;
             xref.row(k) = a.transpose();
             x.row(k) = st.x.transpose();
+            xdot.row(k) = st.xd.transpose();
             err.row(k) = st.e.transpose();
           } else {
             xref.row(k) = a.transpose();
@@ -583,6 +705,7 @@ ProblemKind controlSimulateKind() {
           for (int i = 0; i < m; ++i) perr(k, i) = setup.S[i] * err(k, i);
         j["tracking"]["position_directions"] = errorStatistics(perr);
       }
+      if (setup.opspace.active) j["opspace"] = opspaceReport(setup, sig, x, xdot, xref);
       if (!env.empty()) {
         j["contact_force"] = {{"final", toJson(VecX(log.force.row(N - 1).transpose()))},
                               {"max_abs", columnStatistics(log.force)["max_abs"]}};

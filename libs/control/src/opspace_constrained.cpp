@@ -1,0 +1,80 @@
+#include "trajkit/control/opspace_constrained.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "trajkit/control/gain_checks.hpp"
+#include "trajkit/core/error.hpp"
+
+namespace trajkit {
+
+OpspaceConstrained::OpspaceConstrained(const Robot& model, TaskSpace task, Reference reference, OpspaceMotionGains gains,
+                                       OpspaceForceGains force, std::vector<ContactPlane> environment,
+                                       OpspaceSingularRegion singular, DynamicsOptions terms)
+    : law_(model, std::move(task), std::move(reference), std::move(gains), singular, terms, "OpspaceConstrained"),
+      f_(std::move(force)), env_(std::move(environment)), kin_(model) {
+  const int m = law_.task().dim(), n = model.dof();
+  if (m != n)
+    throwBadInput("OpspaceConstrained: the non-redundant method needs as many task rows as joints (" + std::to_string(n) +
+                  "), got " + std::to_string(m));
+  validate(env_);
+  if (f_.S.size() != m) throwBadInput("OpspaceConstrained: S needs one entry per task row");
+  for (Eigen::Index i = 0; i < m; ++i)
+    if (f_.S[i] != 0 && f_.S[i] != 1) throwBadInput("OpspaceConstrained: S entries must be 0 (force) or 1 (motion)");
+  requireGainVector(f_.Kvf, m, "OpspaceConstrained", "Kvf", true);
+  requireGainVector(f_.KPF, m, "OpspaceConstrained", "KPF", true);
+  requireGainVector(f_.KIF, m, "OpspaceConstrained", "KIF", true);
+  if (f_.lim.size() == 0) f_.lim = VecX::Constant(m, std::numeric_limits<double>::infinity());
+  requireGainVector(f_.lim, m, "OpspaceConstrained", "lim", false);
+  if (f_.F_a.size() != m || !f_.F_a.allFinite()) throwBadInput("OpspaceConstrained: F_a needs one finite entry per task row");
+  if (!(f_.impact_duration >= 0) || !std::isfinite(f_.impact_duration))
+    throwBadInput("OpspaceConstrained: impact_duration must be >= 0");
+  F_ = eF_ = iF_ = a_ = b_ = VecX::Zero(m);
+}
+
+void OpspaceConstrained::reset() {
+  law_.reset();
+  iF_.setZero();
+  contact_ = impact_ = false;
+}
+
+void OpspaceConstrained::compute(double t, const VecX& q, const VecX& qd, VecX& tau) {
+  law_.evaluate(t, q, qd);
+  sensedForce(law_.model(), law_.task(), env_, kin_, q, qd, F_);
+  const VecX& S = f_.S;
+  const int m = law_.task().dim();
+  bool touching = false;
+  for (int i = 0; i < m; ++i) touching = touching || (S[i] == 0 && F_[i] != 0);
+  if (touching && !contact_) {
+    contact_ = true;
+    t_contact_ = t;
+  }
+  impact_ = contact_ && t - t_contact_ < f_.impact_duration;  // the impact transient (§3.6.3)
+  const VecX& Fm = law_.motionCommand();
+  const TaskState& st = law_.state();
+  for (int i = 0; i < m; ++i) {
+    eF_[i] = f_.F_a[i] - F_[i];
+    if (!impact_) iF_[i] += law_.dt() * std::clamp(eF_[i], -f_.lim[i], f_.lim[i]);
+    const double csill = -f_.Kvf[i] * st.xd[i];                                       // (6.99)
+    const double aktiv = impact_ ? 0.0 : f_.F_a[i] + f_.KPF[i] * eF_[i] + f_.KIF[i] * iF_[i];  // (6.100)
+    a_[i] = S[i] * Fm[i] + (1 - S[i]) * csill;  // S F*_mozg + S̃ F*_csill
+    b_[i] = (1 - S[i]) * aktiv;                 // S̃ F*_aktiv
+  }
+  law_.torque(qd, a_, b_, 0.0, tau);  // (6.101)
+}
+
+std::vector<std::string> OpspaceConstrained::signalNames() const {
+  std::vector<std::string> names = indexedNames("F", law_.task().dim());
+  for (const char* s : {"eta", "w", "singular", "impact"}) names.emplace_back(s);
+  return names;
+}
+
+void OpspaceConstrained::signals(VecX& out) const {
+  const Eigen::Index m = F_.size();
+  out.resize(m + 4);
+  out.head(m) = F_;
+  out.tail(4) << law_.eta(), law_.measure(), law_.singular() ? 1.0 : 0.0, impact_ ? 1.0 : 0.0;
+}
+
+}  // namespace trajkit

@@ -212,7 +212,7 @@ void readSlotineLiRobust(const Value& c, int n, SlotineLiGains& g) {
 /// The operational-space family (spec/40 §3.6, §9): opspace_free (6.86)–(6.92),
 /// opspace_constrained (6.101), opspace_redundant (6.123); setup.task is read already.
 void readOpspace(const Value& c, const std::string& type, const Robot& model, const Reference& ref,
-                 const std::vector<ContactPlane>& env, int n, ControllerSetup& setup) {
+                 const std::vector<ContactPlane>& env, int n, const DynamicsOptions& terms, ControllerSetup& setup) {
   const bool constrained = type == "opspace_constrained", redundant = type == "opspace_redundant";
   std::vector<std::string> keys = {"type", "task", "orientation", "Kp", "Kv", "Ki", "v_max", "singular_eps", "kv_stab"};
   if (constrained)
@@ -256,9 +256,9 @@ void readOpspace(const Value& c, const std::string& type, const Robot& model, co
   setup.opspace = {true, g.v_max, sr.eps, constrained ? m : 0};
   const TaskSpace task = setup.task;
   if (type == "opspace_free") {
-    setup.make = [=] { return std::make_unique<OpspaceFree>(model, task, ref, g, sr); };
+    setup.make = [=] { return std::make_unique<OpspaceFree>(model, task, ref, g, sr, terms); };
   } else if (redundant) {
-    setup.make = [=] { return std::make_unique<OpspaceRedundant>(model, task, ref, g, kv_stab, sr); };
+    setup.make = [=] { return std::make_unique<OpspaceRedundant>(model, task, ref, g, kv_stab, sr, terms); };
   } else {
     OpspaceForceGains f;
     const Value sv = c.at("S", "the selection per task axis: 1 motion, 0 force (6.76)-(6.78)");
@@ -273,7 +273,7 @@ void readOpspace(const Value& c, const std::string& type, const Robot& model, co
     if (c.has("impact_duration")) f.impact_duration = c.at("impact_duration", "the impact transient in s (F*_aktiv = 0)").nonNegative();
     setup.S = f.S;
     setup.F_a = f.F_a;
-    setup.make = [=] { return std::make_unique<OpspaceConstrained>(model, task, ref, g, f, env, sr); };
+    setup.make = [=] { return std::make_unique<OpspaceConstrained>(model, task, ref, g, f, env, sr, terms); };
   }
 }
 
@@ -491,7 +491,7 @@ ControllerSetup readController(const Value& c, const Robot& model, const Referen
       const TaskSpace task = setup.task;
       setup.make = [=] { return std::make_unique<Impedance>(model, task, ref, Kp, Kv); };
     } else if (type.rfind("opspace_", 0) == 0) {
-      readOpspace(c, type, model, ref, env, n, setup);
+      readOpspace(c, type, model, ref, env, n, o.dynamics, setup);  // the model with the plant's terms
     } else {  // hybrid
       c.allowKeys({"type", "task", "orientation", "S", "KP", "KD", "KI", "KPF", "KIF", "lim", "Kvf", "F_a"});
       if (m != n)
@@ -538,7 +538,7 @@ nlohmann::json opspaceReport(const ControllerSetup& setup, const MatX& sig, cons
   if (r.eps > 0) {
     const Eigen::Index inside = (sig.col(c0 + 2).array() > 0.5).count();
     op["singular_region"] = {{"eps", r.eps}, {"samples_inside", inside},
-                             {"note", "inside D_eps the singular direction is damped, not tracked"}};
+                             {"note", "inside D_eps the singular direction is not tracked: it is damped and moved out of the region"}};
   }
   if (r.v_max > 0) {
     std::vector<Eigen::Index> pos;
@@ -695,7 +695,7 @@ ProblemKind controlSimulateKind() {
         MatX ferr(N, m);  // the hybrid controller's signals are its sensed forces
         for (Eigen::Index k = 0; k < N; ++k)
           for (int i = 0; i < m; ++i) ferr(k, i) = (1 - setup.S[i]) * (setup.F_a[i] - sig(k, i));
-        VecX Ffinal = sig.row(N - 1).transpose();
+        VecX Ffinal = sig.row(N - 1).head(m).transpose();  // the sensed forces come first
         j["force"] = {{"reference", toJson(setup.F_a)}, {"final", toJson(Ffinal)},
                       {"final_error", toJson(VecX(ferr.row(N - 1).transpose()))},
                       {"rms_error", columnStatistics(ferr)["rms"]},

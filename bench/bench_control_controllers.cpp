@@ -9,6 +9,9 @@
 
 #include "trajkit/control/force_control.hpp"
 #include "trajkit/control/joint_control.hpp"
+#include "trajkit/control/opspace_constrained.hpp"
+#include "trajkit/control/opspace_free.hpp"
+#include "trajkit/control/opspace_redundant.hpp"
 #include "trajkit/control/slotine_li.hpp"
 #include "trajkit/dynamics/regressor.hpp"
 #include "trajkit/io/robot_file.hpp"
@@ -78,6 +81,34 @@ std::unique_ptr<Controller> make(const std::string& type) {
     return std::make_unique<SlotineLiJoint>(puma(), jointReference(), g);
   }
   if (type == "impedance") return std::make_unique<Impedance>(puma(), task6(), cartesianReference(), 2000 * six, 100 * six);
+  if (type.rfind("opspace_", 0) == 0) {
+    OpspaceMotionGains m;
+    if (type == "opspace_redundant") {
+      TaskSpace t3 = task6();
+      t3.rows = {0, 1, 2};
+      const Vec3 p = forwardKinematics<double>(puma(), start()).p;
+      const Reference r3(3, [p](double t, VecX& x, VecX& xd, VecX& xdd) {
+        x << p.x() + 0.02 * std::sin(t), p.y(), p.z();
+        xd << 0.02 * std::cos(t), 0, 0;
+        xdd << -0.02 * std::sin(t), 0, 0;
+      }, 10);
+      m.Kp = VecX::Constant(3, 100);
+      m.Kv = VecX::Constant(3, 20);
+      return std::make_unique<OpspaceRedundant>(puma(), t3, r3, m, 10.0);
+    }
+    m.Kp = 100 * six;
+    m.Kv = 20 * six;
+    if (type == "opspace_free") return std::make_unique<OpspaceFree>(puma(), task6(), cartesianReference(), m);
+    OpspaceForceGains f;
+    f.S = six;
+    f.S[2] = 0;
+    f.Kvf = 50 * six;
+    f.KPF = 0.5 * six;
+    f.KIF = 10 * six;
+    f.F_a = VecX::Zero(6);
+    f.F_a[2] = -10;
+    return std::make_unique<OpspaceConstrained>(puma(), task6(), cartesianReference(), m, f, table());
+  }
   HybridGains g;
   g.S = six;
   g.S[2] = 0;
@@ -93,7 +124,8 @@ std::unique_ptr<Controller> make(const std::string& type) {
   return std::make_unique<HybridPositionForce>(puma(), task6(), cartesianReference(), g, table());
 }
 
-const char* kTypes[] = {"computed_torque", "joint_pid", "slotine_li_joint", "impedance", "hybrid"};
+const char* kTypes[] = {"computed_torque", "joint_pid", "slotine_li_joint", "impedance", "hybrid",
+                        "opspace_free", "opspace_constrained", "opspace_redundant"};
 
 // µs per compute() at a fixed state (time advancing by 1 ms per call).
 void BM_ControllerCompute(benchmark::State& state) {
@@ -109,7 +141,7 @@ void BM_ControllerCompute(benchmark::State& state) {
     t += 1e-3;
   }
 }
-BENCHMARK(BM_ControllerCompute)->DenseRange(0, 4)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ControllerCompute)->DenseRange(0, 7)->Unit(benchmark::kMicrosecond);
 
 // A 10 s closed loop at 1 kHz (RK4, one step per control period); counter sim_s_per_wall_s.
 void BM_ClosedLoop10s(benchmark::State& state) {
@@ -120,7 +152,7 @@ void BM_ClosedLoop10s(benchmark::State& state) {
   o.integrator = Integrator::RK4;
   o.control_period = 1e-3;
   o.step = 1e-3;
-  if (type == "hybrid") o.environment = table();
+  if (type == "hybrid" || type == "opspace_constrained") o.environment = table();
   SimulationInput in;
   in.q0 = start();
   in.qd0 = VecX::Zero(6);
@@ -136,7 +168,7 @@ void BM_ClosedLoop10s(benchmark::State& state) {
 }
 // Slotine–Li (type 2) is left out of the closed loop: with Γ = I on the puma560's 84 standard
 // parameters the adaptation destabilises the loop within milliseconds (gains not tuned).
-BENCHMARK(BM_ClosedLoop10s)->Arg(0)->Arg(1)->Arg(3)->Arg(4)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_ClosedLoop10s)->Arg(0)->Arg(1)->Arg(3)->Arg(4)->Arg(5)->Arg(6)->Arg(7)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 }  // namespace trajkit

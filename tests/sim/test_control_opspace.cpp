@@ -20,6 +20,7 @@
 #include "trajkit/kinematics/forward.hpp"
 #include "trajkit/kinematics/jacobian.hpp"
 #include "trajkit/kinematics/motion.hpp"
+#include "trajkit/sim/signal_recorder.hpp"
 
 namespace trajkit {
 namespace {
@@ -165,6 +166,36 @@ TEST(Opspace, ConstrainedWallT23) {
   EXPECT_LE(std::abs(r.log.force(last, 0) - 20), 1e-3);  // spec [4e−7]
   const Frame T = forwardKinematics<double>(w.arm, r.q_final);
   EXPECT_LE(std::abs(0.6 + 0.05 * std::sin(6.0) - T.p.y()), 1e-5);  // spec [5e−7]
+}
+
+// Impact mode (§3.6.3): for impact_duration after the first contact F*_aktiv = 0 (damping
+// only) and nothing integrates; the contact then settles to the same force as T-23.
+TEST(Opspace, ConstrainedImpactModeDampsFirst) {
+  const Wall w;
+  OpspaceForceGains f = w.forceGains();
+  f.impact_duration = 0.05;
+  OpspaceConstrained c(w.arm, planarTask(), w.ref, motionGains(2, 100, 20), f, w.planes);
+  SignalRecorder rec(c);
+  SimulationOptions o = ctltest::rk4(6, 2e-4, 2e-4);
+  o.environment = w.planes;
+  const SimulationResult r = simulate(w.arm, rec, w.in, o);
+  ASSERT_TRUE(r.ok()) << r.message;
+  const std::vector<std::string> names = c.signalNames();
+  ASSERT_EQ(names.back(), "impact");
+  const Eigen::Index impact = static_cast<Eigen::Index>(names.size()) - 1;
+  double first = -1, last = -1;
+  for (std::size_t k = 0; k < rec.rows().size(); ++k) {
+    const double t = 2e-4 * static_cast<double>(k);
+    if (rec.rows()[k][impact] == 1) {
+      if (first < 0) first = t;
+      last = t;
+    }
+  }
+  ASSERT_GE(first, 0);  // a contact happened
+  EXPECT_GT(rec.rows()[static_cast<std::size_t>(std::llround(first / 2e-4))][0], 0);  // F_x > 0 from then on
+  EXPECT_NEAR(last - first, 0.05 - 2e-4, 1e-9);  // exactly impact_duration of samples
+  const Eigen::Index end = r.log.size() - 1;
+  EXPECT_LE(std::abs(r.log.force(end, 0) - 20), 1e-3);
 }
 
 // Free motion (6.86)–(6.88) with the exact model: each task coordinate follows

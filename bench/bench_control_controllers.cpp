@@ -100,8 +100,9 @@ std::unique_ptr<Controller> make(const std::string& type) {
     m.Kv = 20 * six;
     if (type == "opspace_free") return std::make_unique<OpspaceFree>(puma(), task6(), cartesianReference(), m);
     OpspaceForceGains f;
-    f.S = six;
-    f.S[2] = 0;
+    VecX s = six;
+    s[2] = 0;
+    f.S = s.asDiagonal();
     f.Kvf = 50 * six;
     f.KPF = 0.5 * six;
     f.KIF = 10 * six;

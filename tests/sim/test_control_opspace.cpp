@@ -112,7 +112,7 @@ struct Wall {
   }
   OpspaceForceGains forceGains() const {
     OpspaceForceGains f;
-    f.S = Eigen::Vector2d(0, 1);
+    f.S = Eigen::Vector2d(0, 1).asDiagonal();
     f.Kvf = VecX::Constant(2, 30);
     f.KPF = VecX::Constant(2, 0.5);
     f.KIF = VecX::Constant(2, 10);
@@ -196,6 +196,59 @@ TEST(Opspace, ConstrainedImpactModeDampsFirst) {
   EXPECT_NEAR(last - first, 0.05 - 2e-4, 1e-9);  // exactly impact_duration of samples
   const Eigen::Index end = r.log.size() - 1;
   EXPECT_LE(std::abs(r.log.force(end, 0) - 20), 1e-3);
+}
+
+// (6.76)–(6.78): S = blkdiag(A_fᵀΣ_fA_f, A_τᵀΣ_τA_τ) is a symmetric projector, S̃ = I − S; with
+// Σ_f = diag(1, 1, 0) S̃ is the projector on the force direction f_a = z_f (the third row of A_f).
+TEST(Opspace, SelectionMatricesOfTheTaskSpecification) {
+  TaskSpec ts;
+  const double c = std::cos(0.4), s = std::sin(0.4);
+  ts.A_f << c, s, 0, -s, c, 0, 0, 0, 1;  // rows: K_f axes in K_0
+  ts.A_f = (ts.A_f * Eigen::AngleAxisd(0.3, Vec3::UnitX()).toRotationMatrix()).eval();
+  ts.Sigma_f = Vec3(1, 1, 0);
+  ts.Sigma_tau = Vec3(0, 1, 1);
+  const Mat6 S = selectionMatrix(ts);
+  EXPECT_LE((S - S.transpose()).norm(), 1e-12);
+  EXPECT_LE((S * S - S).norm(), 1e-12);
+  const Vec3 fa = ts.A_f.row(2).transpose();
+  EXPECT_LE((Mat3(Mat3::Identity() - S.topLeftCorner<3, 3>()) - fa * fa.transpose()).norm(), 1e-12);
+  const double trace_tau = S.bottomRightCorner<3, 3>().trace(), coupling = S.topRightCorner<3, 3>().norm();
+  EXPECT_NEAR(trace_tau, 2, 1e-12);
+  EXPECT_EQ(coupling, 0);
+  ts.Sigma_f[0] = 0.5;
+  EXPECT_THROW(selectionMatrix(ts), Error);
+}
+
+// The T-23 task on a wall inclined by 30°: K_f with z_f = n, Σ_f = diag(1, 1, 0), so S̃ = n nᵀ
+// over the planar task; 20 N along n while the TCP slides along the wall.
+TEST(Opspace, ConstrainedInclinedWallWithRotatedTaskFrame) {
+  Wall w;
+  const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
+  const Vec3 n(c, s, 0), tangent(-s, c, 0), xE(1.2, 0.6, 0);
+  w.planes[0].normal = n;
+  w.planes[0].point = xE;
+  TaskSpec ts;
+  ts.A_f.row(0) = tangent.transpose();
+  ts.A_f.row(1) = Vec3::UnitZ().transpose();
+  ts.A_f.row(2) = n.transpose();
+  ts.Sigma_f = Vec3(1, 1, 0);
+  OpspaceForceGains f = w.forceGains();
+  f.S = selectionMatrix(ts).topLeftCorner<2, 2>();
+  f.F_a = 20 * n.head<2>();
+  const Reference ref(2, [=](double t, VecX& x, VecX& xd, VecX& xdd) {
+    x = (xE + 0.05 * std::sin(t) * tangent).head<2>();
+    xd = (0.05 * std::cos(t) * tangent).head<2>();
+    xdd = (-0.05 * std::sin(t) * tangent).head<2>();
+  }, 6);
+  OpspaceConstrained ctl(w.arm, planarTask(), ref, motionGains(2, 100, 20), f, w.planes);
+  SimulationOptions o = ctltest::rk4(6, 2e-4, 2e-4);
+  o.environment = w.planes;
+  const SimulationResult r = simulate(w.arm, ctl, w.in, o);
+  ASSERT_TRUE(r.ok()) << r.message;
+  const Eigen::Index last = r.log.size() - 1;
+  EXPECT_LE(std::abs(Vec3(r.log.force.row(last).transpose()).dot(n) - 20), 1e-3);
+  const Vec3 p = forwardKinematics<double>(w.arm, r.q_final).p;
+  EXPECT_LE(std::abs((p - xE).dot(tangent) - 0.05 * std::sin(6.0)), 1e-5);
 }
 
 // Free motion (6.86)–(6.88) with the exact model: each task coordinate follows
@@ -363,7 +416,7 @@ TEST(Opspace, RejectsBadSetups) {
   EXPECT_THROW(OpspaceFree(arm, planarTask(), w.ref, motionGains(2, -1, 1)), Error);
   EXPECT_THROW(OpspaceFree(arm, planarTask(), w.ref, motionGains(2, 1, 1), {0.1, 0}), Error);  // kv_stab missing
   OpspaceForceGains f = w.forceGains();
-  f.S[0] = 0.5;
+  f.S(0, 0) = 0.5;
   EXPECT_THROW(OpspaceConstrained(arm, planarTask(), w.ref, motionGains(2, 1, 1), f, w.planes), Error);
 }
 

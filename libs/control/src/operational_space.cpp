@@ -37,6 +37,19 @@ double singularityMeasure(const MatX& J) {
   return std::sqrt(std::max(0.0, (J * J.transpose()).partialPivLu().determinant()));  // [S]
 }
 
+Mat6 selectionMatrix(const TaskSpec& spec) {
+  for (int i = 0; i < 3; ++i)
+    if ((spec.Sigma_f[i] != 0 && spec.Sigma_f[i] != 1) || (spec.Sigma_tau[i] != 0 && spec.Sigma_tau[i] != 1))
+      throwBadInput("selectionMatrix: the entries of Sigma_f and Sigma_tau must be 0 (force) or 1 (motion) (6.76)");
+  if (!(spec.A_f * spec.A_f.transpose()).isApprox(Mat3::Identity(), 1e-6) ||
+      !(spec.A_tau * spec.A_tau.transpose()).isApprox(Mat3::Identity(), 1e-6))
+    throwBadInput("selectionMatrix: A_f and A_tau must be rotations (A^T = A^-1)");
+  Mat6 S = Mat6::Zero();
+  S.topLeftCorner<3, 3>() = spec.A_f.transpose() * spec.Sigma_f.asDiagonal() * spec.A_f;          // (6.78a)
+  S.bottomRightCorner<3, 3>() = spec.A_tau.transpose() * spec.Sigma_tau.asDiagonal() * spec.A_tau;
+  return S;
+}
+
 OpspaceLaw::OpspaceLaw(const Robot& model, TaskSpace task, Reference reference, OpspaceMotionGains gains,
                        OpspaceSingularRegion singular, DynamicsOptions terms, const char* who)
     : model_(model), task_(std::move(task)), ref_(std::move(reference)), g_(std::move(gains)), sing_(singular),

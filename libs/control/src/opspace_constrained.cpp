@@ -19,9 +19,10 @@ OpspaceConstrained::OpspaceConstrained(const Robot& model, TaskSpace task, Refer
     throwBadInput("OpspaceConstrained: the non-redundant method needs as many task rows as joints (" + std::to_string(n) +
                   "), got " + std::to_string(m));
   validate(env_);
-  if (f_.S.size() != m) throwBadInput("OpspaceConstrained: S needs one entry per task row");
-  for (Eigen::Index i = 0; i < m; ++i)
-    if (f_.S[i] != 0 && f_.S[i] != 1) throwBadInput("OpspaceConstrained: S entries must be 0 (force) or 1 (motion)");
+  if (f_.S.rows() != m || f_.S.cols() != m) throwBadInput("OpspaceConstrained: S must be m x m over the task rows");
+  if (!f_.S.allFinite() || (f_.S - f_.S.transpose()).norm() > 1e-9 || (f_.S * f_.S - f_.S).norm() > 1e-9)
+    throwBadInput("OpspaceConstrained: S must be a symmetric projector (S = S^T = S^2, (6.78))");
+  St_ = MatX::Identity(m, m) - f_.S;
   requireGainVector(f_.Kvf, m, "OpspaceConstrained", "Kvf", true);
   requireGainVector(f_.KPF, m, "OpspaceConstrained", "KPF", true);
   requireGainVector(f_.KIF, m, "OpspaceConstrained", "KIF", true);
@@ -30,7 +31,7 @@ OpspaceConstrained::OpspaceConstrained(const Robot& model, TaskSpace task, Refer
   if (f_.F_a.size() != m || !f_.F_a.allFinite()) throwBadInput("OpspaceConstrained: F_a needs one finite entry per task row");
   if (!(f_.impact_duration >= 0) || !std::isfinite(f_.impact_duration))
     throwBadInput("OpspaceConstrained: impact_duration must be >= 0");
-  F_ = eF_ = iF_ = a_ = b_ = VecX::Zero(m);
+  F_ = eF_ = iF_ = a_ = b_ = csill_ = aktiv_ = VecX::Zero(m);
 }
 
 void OpspaceConstrained::reset() {
@@ -42,10 +43,8 @@ void OpspaceConstrained::reset() {
 void OpspaceConstrained::compute(double t, const VecX& q, const VecX& qd, VecX& tau) {
   law_.evaluate(t, q, qd);
   sensedForce(law_.model(), law_.task(), env_, kin_, q, qd, F_);
-  const VecX& S = f_.S;
   const int m = law_.task().dim();
-  bool touching = false;
-  for (int i = 0; i < m; ++i) touching = touching || (S[i] == 0 && F_[i] != 0);
+  const bool touching = (St_ * F_).norm() > 0;  // a force in the force-controlled directions
   if (touching && !contact_) {
     contact_ = true;
     t_contact_ = t;
@@ -56,11 +55,12 @@ void OpspaceConstrained::compute(double t, const VecX& q, const VecX& qd, VecX& 
   for (int i = 0; i < m; ++i) {
     eF_[i] = f_.F_a[i] - F_[i];
     if (!impact_) iF_[i] += law_.dt() * std::clamp(eF_[i], -f_.lim[i], f_.lim[i]);
-    const double csill = -f_.Kvf[i] * st.xd[i];                                       // (6.99)
-    const double aktiv = impact_ ? 0.0 : f_.F_a[i] + f_.KPF[i] * eF_[i] + f_.KIF[i] * iF_[i];  // (6.100)
-    a_[i] = S[i] * Fm[i] + (1 - S[i]) * csill;  // S F*_mozg + S̃ F*_csill
-    b_[i] = (1 - S[i]) * aktiv;                 // S̃ F*_aktiv
+    csill_[i] = -f_.Kvf[i] * st.xd[i];                                                 // (6.99)
+    aktiv_[i] = impact_ ? 0.0 : f_.F_a[i] + f_.KPF[i] * eF_[i] + f_.KIF[i] * iF_[i];  // (6.100)
   }
+  a_.noalias() = f_.S * Fm;
+  a_.noalias() += St_ * csill_;   // S F*_mozg + S̃ F*_csill
+  b_.noalias() = St_ * aktiv_;    // S̃ F*_aktiv
   law_.torque(qd, a_, b_, 0.0, tau);  // (6.101)
 }
 

@@ -193,6 +193,7 @@ struct ControllerSetup {
   std::function<std::unique_ptr<Controller>()> make;
   TaskSpace task;           // Cartesian controllers
   VecX S;                   // hybrid selection (empty otherwise)
+  MatX Smat;                // a non-diagonal selection (opspace_constrained with Sigma_f, A_f)
   VecX F_a;                 // hybrid force reference
   SlotineLiGains slotine;   // for the Lyapunov function
   std::vector<ServoDesign> servo;  // decentralized servo: the designs
@@ -216,7 +217,7 @@ void readOpspace(const Value& c, const std::string& type, const Robot& model, co
   const bool constrained = type == "opspace_constrained", redundant = type == "opspace_redundant";
   std::vector<std::string> keys = {"type", "task", "orientation", "Kp", "Kv", "Ki", "v_max", "singular_eps", "kv_stab"};
   if (constrained)
-    for (const char* k : {"S", "Kvf", "KPF", "KIF", "lim", "F_a", "impact_duration"}) keys.emplace_back(k);
+    for (const char* k : {"S", "Sigma_f", "A_f", "Sigma_tau", "A_tau", "Kvf", "KPF", "KIF", "lim", "F_a", "impact_duration"}) keys.emplace_back(k);
   c.allowKeys(keys);
   const int m = setup.task.dim();
   const Value where = c.has("task") ? c.at("task", "") : c;
@@ -261,17 +262,49 @@ void readOpspace(const Value& c, const std::string& type, const Robot& model, co
     setup.make = [=] { return std::make_unique<OpspaceRedundant>(model, task, ref, g, kv_stab, sr, terms); };
   } else {
     OpspaceForceGains f;
-    const Value sv = c.at("S", "the selection per task axis: 1 motion, 0 force (6.76)-(6.78)");
-    f.S = sv.vector(m);
-    for (int i = 0; i < m; ++i)
-      if (f.S[i] != 0 && f.S[i] != 1) sv.fail("expected 0 (force) or 1 (motion) per task axis");
+    const bool spec = c.has("Sigma_f") || c.has("Sigma_tau") || c.has("A_f") || c.has("A_tau");
+    if (spec == c.has("S"))
+      c.fail("give the selection either as 'S' (1 motion, 0 force per task axis) or as 'Sigma_f' [, 'A_f', 'Sigma_tau', 'A_tau'] (6.76)-(6.78)");
+    if (!spec) {
+      const Value sv = c.at("S", "");
+      const VecX S = sv.vector(m);
+      for (int i = 0; i < m; ++i)
+        if (S[i] != 0 && S[i] != 1) sv.fail("expected 0 (force) or 1 (motion) per task axis");
+      f.S = S.asDiagonal();
+      setup.S = S;
+    } else {
+      // (6.78a) S = blkdiag(A_f^T Sigma_f A_f, A_tau^T Sigma_tau A_tau), restricted to the task axes.
+      TaskSpec ts;
+      auto sigma = [&](const char* key, Vec3& out) {
+        if (!c.has(key)) return;
+        const Value v = c.at(key, "");
+        out = Vec3(v.vector(3));
+        for (int i = 0; i < 3; ++i)
+          if (out[i] != 0 && out[i] != 1) v.fail("expected 0 (force) or 1 (free motion) per K_f axis (6.76)");
+      };
+      sigma("Sigma_f", ts.Sigma_f);
+      sigma("Sigma_tau", ts.Sigma_tau);
+      // A_f as in the spec: it maps K_0 into K_f coordinates, its rows are the K_f axes in K_0.
+      if (auto a = c.find("A_f")) ts.A_f = a->rotation();
+      if (auto a = c.find("A_tau")) ts.A_tau = a->rotation();
+      const Mat6 S6 = selectionMatrix(ts);
+      f.S = MatX(m, m);
+      for (int i = 0; i < m; ++i) {
+        const int r = setup.task.rows[static_cast<std::size_t>(i)];
+        for (int j = 0; j < m; ++j) f.S(i, j) = S6(r, setup.task.rows[static_cast<std::size_t>(j)]);
+        for (int k = 0; k < 6; ++k)
+          if (std::find(setup.task.rows.begin(), setup.task.rows.end(), k) == setup.task.rows.end() && std::abs(S6(r, k)) > 1e-12)
+            c.at(c.has("A_f") ? "A_f" : "Sigma_f", "").fail(std::string("the selection couples the task axis '") + kAxisNames[r] +
+                                                             "' with '" + kAxisNames[k] + "', which is not in the task");
+      }
+      setup.Smat = f.S;
+    }
     f.Kvf = readGain(c, "Kvf", m, true, 0.0);
     f.KPF = readGain(c, "KPF", m, true, 0.0);
     f.KIF = readGain(c, "KIF", m, true, 0.0);
     f.lim = readGain(c, "lim", m, false, std::numeric_limits<double>::infinity());
     f.F_a = c.at("F_a", "the force reference per task axis (robot on environment), N").vector(m);
     if (c.has("impact_duration")) f.impact_duration = c.at("impact_duration", "the impact transient in s (F*_aktiv = 0)").nonNegative();
-    setup.S = f.S;
     setup.F_a = f.F_a;
     setup.make = [=] { return std::make_unique<OpspaceConstrained>(model, task, ref, g, f, env, sr, terms); };
   }
@@ -691,8 +724,20 @@ ProblemKind controlSimulateKind() {
       } else {
         j["tracking"]["coordinates"] = "joints";
       }
-      if (setup.S.size()) {  // hybrid: the force directions
-        MatX ferr(N, m);  // the hybrid controller's signals are its sensed forces
+      if (setup.Smat.size()) {  // a rotated selection: S̃(F_a − F), S e
+        const MatX St = MatX::Identity(m, m) - setup.Smat;
+        MatX ferr(N, m), perr(N, m);
+        for (Eigen::Index k = 0; k < N; ++k) {
+          ferr.row(k) = (St * (setup.F_a - sig.row(k).head(m).transpose())).transpose();
+          perr.row(k) = (setup.Smat * err.row(k).transpose()).transpose();
+        }
+        j["force"] = {{"reference", toJson(setup.F_a)}, {"final", toJson(VecX(sig.row(N - 1).head(m).transpose()))},
+                      {"final_error", toJson(VecX(ferr.row(N - 1).transpose()))},
+                      {"rms_error", columnStatistics(ferr)["rms"]}, {"selection_S", toJson(setup.Smat)}};
+        j["tracking"]["position_directions"] = errorStatistics(perr);
+      }
+      if (setup.S.size()) {  // hybrid and opspace_constrained: the force directions
+        MatX ferr(N, m);  // the controller's signals begin with its sensed forces
         for (Eigen::Index k = 0; k < N; ++k)
           for (int i = 0; i < m; ++i) ferr(k, i) = (1 - setup.S[i]) * (setup.F_a[i] - sig(k, i));
         VecX Ffinal = sig.row(N - 1).head(m).transpose();  // the sensed forces come first

@@ -44,6 +44,17 @@ MatX redundantDamping(const MatX& H, const MatX& J, double kv, double kv_stab);
 /// w(q) of (6.128): |det J| for a square J, sqrt(det(J Jᵀ)) otherwise [S].
 double singularityMeasure(const MatX& J);
 
+/// The generalised task specification (6.76)–(6.78): Σ_f, Σ_τ (1: free motion along the K_f /
+/// K_τ axis, 0: force / moment controlled) and A_f, A_τ (rows = the K_f / K_τ axes in K_0
+/// coordinates, so that A_f maps K_0 vectors into K_f).
+struct TaskSpec {
+  Vec3 Sigma_f = Vec3::Ones(), Sigma_tau = Vec3::Ones();
+  Mat3 A_f = Mat3::Identity(), A_tau = Mat3::Identity();
+};
+/// S = blkdiag(A_fᵀ Σ_f A_f, A_τᵀ Σ_τ A_τ) (6.78a), a symmetric projector on K_0 twists/wrenches;
+/// S̃ = I − S (6.78b). Throws BadInput for σ ∉ {0, 1} or a non-orthonormal A.
+Mat6 selectionMatrix(const TaskSpec& spec);
+
 /// The motion command F*_mozg.
 struct OpspaceMotionGains {
   VecX Kp, Kv;  ///< per task row, > 0 (6.87)

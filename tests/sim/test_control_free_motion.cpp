@@ -1,6 +1,9 @@
 // Robot sliding-mode control (spec/40 §2.3.5, T-14 style) and RMAC (§2.4, T-15, T-16) on REF-ARM2.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
+
 #include <Eigen/Dense>
 
 #include "trajkit/core/error.hpp"
@@ -92,6 +95,43 @@ TEST(Rmac, PositionErrorFollowsTheModelT16) {
     worst = std::max(worst, (e - model).cwiseAbs().maxCoeff());
   }
   EXPECT_LE(worst, 5e-5);  // the zero-order hold at 0.1 ms is the only deviation
+}
+
+// T-16 as the spec states it: continuous evaluation (the law at every RK4 stage), RK4 1 ms;
+// the error follows e(0)(1 + 10t)e^{−10t} to 1e−8 on [0, 2] s.
+TEST(Rmac, PositionErrorFollowsTheModelT16Continuous) {
+  const Robot arm = ctltest::refArm2();
+  TaskSpace task;
+  task.rows = {0, 1};
+  const Reference ref(2, [](double t, VecX& x, VecX& xd, VecX& xdd) {
+    x << 1.0 + 0.2 * std::cos(t), 0.8 + 0.2 * std::sin(t);
+    xd << -0.2 * std::sin(t), 0.2 * std::cos(t);
+    xdd << -0.2 * std::cos(t), -0.2 * std::sin(t);
+  }, 2);
+  Rmac c(arm, task, ref, 20, 100);
+  const Eigen::Vector2d p(1.2 - 0.05, 0.8 + 0.02);
+  const double c2 = (p.squaredNorm() - 2) / 2, q2 = std::acos(c2);
+  const double q1 = std::atan2(p.y(), p.x()) - std::atan2(std::sin(q2), 1 + c2);
+  SimulationInput in;
+  in.q0 = Eigen::Vector2d(q1, q2);
+  const MatX J = jacobian<double>(arm, in.q0, JacobianFrame::World).topRows(2);
+  in.qd0 = J.lu().solve(Eigen::Vector2d(0, 0.2));  // ẋ(0) = ẋ_a(0)
+  SimulationOptions o = ctltest::rk4(2, 1e-3, 1e-3);
+  o.evaluation = ControllerEvaluation::Continuous;
+  const SimulationResult r = simulate(arm, c, in, o);
+  ASSERT_TRUE(r.ok()) << r.message;
+  VecX a(2), ad(2), add(2);
+  double worst = 0;
+  for (Eigen::Index k = 0; k < r.log.size(); ++k) {
+    const double t = r.log.t[k];
+    ref.evaluate(t, a, ad, add);
+    const Vec3 x = forwardKinematics<double>(arm, VecX(r.log.q.row(k).transpose())).p;
+    const Eigen::Vector2d e = a - x.head<2>(), model = Eigen::Vector2d(0.05, -0.02) * (1 + 10 * t) * std::exp(-10 * t);
+    worst = std::max(worst, (e - model).cwiseAbs().maxCoeff());
+  }
+  EXPECT_EQ(r.log.size(), 2001);
+  EXPECT_LE(worst, 1e-8);
+  std::printf("T-16 continuous: worst deviation from the error model %.3e m\n", worst);
 }
 
 }  // namespace

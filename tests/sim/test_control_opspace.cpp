@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include <Eigen/Dense>
@@ -325,6 +326,41 @@ TEST(Opspace, GoalOnlyStraightLineT25) {
     prev_dev = max_dev;
     prev_over = over;
   }
+}
+
+// T-25 as the spec states it (§7.6 common setup: RK4 0.2 ms, continuous evaluation): with the
+// controller evaluated at every RK4 stage the closed loop is the continuous law, and the speed
+// stays within v_max(1 + 1e−6), the TCP within 1e−6 m of the straight line, and the goal is
+// reached to 1e−6 m.
+TEST(Opspace, GoalOnlyStraightLineT25Continuous) {
+  const Robot arm = ctltest::refArm2();
+  const Eigen::Vector2d goal(0.2, 1.5), x0(1.15, 0.6);
+  OpspaceMotionGains g = motionGains(2, 100, 20);
+  g.v_max = 0.5;
+  SimulationInput in;
+  in.q0 = arm2Ik(x0.x(), x0.y());
+  in.qd0 = VecX::Zero(2);
+  const Eigen::Vector2d d = (goal - x0).normalized();
+  OpspaceFree c(arm, planarTask(), ctltest::constant(goal, 5), g);
+  SimulationOptions o = ctltest::rk4(5, 2e-4, 2e-4);
+  o.evaluation = ControllerEvaluation::Continuous;
+  const SimulationResult r = simulate(arm, c, in, o);
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_EQ(r.summary.controller_calls, 4 * r.summary.steps + r.log.size());  // every stage + every log row
+  double max_speed = 0, max_dev = 0;
+  for (Eigen::Index k = 0; k < r.log.size(); ++k) {
+    const VecX q = r.log.q.row(k).transpose(), qd = r.log.qd.row(k).transpose();
+    const Eigen::Vector2d x = forwardKinematics<double>(arm, q).p.head<2>();
+    const Eigen::Vector2d v = jacobian<double>(arm, q, JacobianFrame::World).topRows(2) * qd;
+    max_speed = std::max(max_speed, v.norm());
+    const Eigen::Vector2d dx = x - x0;
+    max_dev = std::max(max_dev, (dx - dx.dot(d) * d).norm());
+  }
+  EXPECT_GT(max_speed, 0.5 * (1 - 1e-3));  // the limit is reached (cruise phase)
+  EXPECT_LE(max_speed, 0.5 * (1 + 1e-6));
+  EXPECT_LT(max_dev, 1e-6);
+  EXPECT_LT((goal - forwardKinematics<double>(arm, r.q_final).p.head<2>()).norm(), 1e-6);
+  std::printf("T-25 continuous: max speed - v_max = %.3e m/s, line deviation %.3e m\n", max_speed - 0.5, max_dev);
 }
 
 // (6.123) on the PUMA 560 with a position-only task (3 of 6 DoF), friction neglected, set

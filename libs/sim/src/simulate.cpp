@@ -2,7 +2,9 @@
 // dynamics (2.107), τ sampled from the controller at the control instants and held in between
 // (zero-order hold, spec/40 §5 RT-1/RT-2). Between two control instants the plant is a smooth
 // ODE, so every integrator works segment by segment and never steps across an instant, where
-// ẋ jumps and a step across it would lose the integrator's order.
+// ẋ jumps and a step across it would lose the integrator's order. With continuous evaluation
+// (ControllerEvaluation::Continuous) the torque is instead computed inside the right-hand side
+// at every integrator stage, so ẋ = f(x, τ(t, x)) is one smooth ODE.
 #include "trajkit/sim/simulate.hpp"
 
 #include <algorithm>
@@ -43,9 +45,15 @@ class Plant {
       : robot_(robot), options_(options), environment_(environment), n_(robot.dof()), ws_(robot), kin_(robot),
         q_(VecX::Zero(n_)), qd_(VecX::Zero(n_)), qdd_(VecX::Zero(n_)), tau_total_(VecX::Zero(n_)), tau(VecX::Zero(n_)) {}
 
-  void operator()(const State& x, State& dxdt, double /*t*/) {
+  /// Continuous evaluation: τ = controller(t, q, q̇) at every evaluation, clipped to `limits`.
+  void evaluateControllerAtEveryStage(Controller& controller, const VecX& limits) {
+    controller_ = &controller;
+    limits_ = limits;
+  }
+
+  void operator()(const State& x, State& dxdt, double t) {
     ++evaluations;
-    if (!acceleration(x)) {
+    if (!acceleration(x, t)) {
       std::fill(dxdt.begin(), dxdt.end(), std::numeric_limits<double>::quiet_NaN());
       return;
     }
@@ -55,8 +63,8 @@ class Plant {
     }
   }
 
-  /// q̈ at state x into qdd(); false (and `failure` set) when it cannot be computed.
-  bool acceleration(const State& x) {
+  /// q̈ at state x and time t into qdd(); false (and `failure` set) when it cannot be computed.
+  bool acceleration(const State& x, double t) {
     failure.clear();
     for (int i = 0; i < n_; ++i) {
       q_[i] = x[i];
@@ -66,6 +74,7 @@ class Plant {
       failure = "non-finite state";
       return false;
     }
+    if (controller_ && !controllerTorque(t)) return false;
     try {
       if (environment_.empty()) {
         forwardDynamics(robot_, q_, qd_, tau, ws_, qdd_, options_);
@@ -97,6 +106,34 @@ class Plant {
   const Vec3& environmentForce() const { return f_env_; }
 
  private:
+  bool controllerTorque(double t) {
+    tau.setZero();
+    try {
+      controller_->compute(t, q_, qd_, tau);
+    } catch (const Error& e) {
+      if (e.kind() != ErrorKind::Numerical) throw;  // a wrongly set-up controller is bad input
+      failure = "the controller failed: " + e.message();
+      return false;
+    }
+    ++controller_calls;
+    if (tau.size() != n_)
+      throwBadInput("simulation: the controller returned " + std::to_string(tau.size()) +
+                    " torques for a robot with " + std::to_string(n_) + " joints");
+    if (!tau.allFinite()) {
+      failure = "the controller returned a non-finite torque";
+      return false;
+    }
+    bool clipped = false;
+    for (int i = 0; i < n_; ++i) {
+      if (tau[i] > limits_[i]) { tau[i] = limits_[i]; clipped = true; }
+      if (tau[i] < -limits_[i]) { tau[i] = -limits_[i]; clipped = true; }
+    }
+    if (clipped) ++saturated_controls;
+    return true;
+  }
+
+  Controller* controller_ = nullptr;  // continuous evaluation only
+  VecX limits_;
   const Robot& robot_;
   DynamicsOptions options_;
   std::vector<ContactPlane> environment_;
@@ -107,8 +144,9 @@ class Plant {
   Vec3 f_env_ = Vec3::Zero();
 
  public:
-  VecX tau;              ///< the held torque
+  VecX tau;              ///< the held torque (continuous evaluation: the last evaluated one)
   long evaluations = 0;  ///< integrator calls (the log's own evaluations are not counted)
+  long controller_calls = 0, saturated_controls = 0;  ///< continuous evaluation's counts
   std::string failure;   ///< why the last evaluation failed
 };
 
@@ -198,6 +236,8 @@ class Run {
     }
     x_good_ = x_;
     t_good_ = t0_;
+    continuous_ = o.evaluation == ControllerEvaluation::Continuous;
+    if (continuous_) plant_.evaluateControllerAtEveryStage(controller_, limits_);
   }
 
   SimulationResult run() {
@@ -207,7 +247,7 @@ class Run {
       const bool last = j + 1 == segments_;
       const double seg_end = last ? t_end_ : t0_ + static_cast<double>(j + 1) * Tc_;
       reportProgress(static_cast<double>(j) / static_cast<double>(segments_));
-      if (!control(t)) break;
+      if (!continuous_ && !control(t)) break;
       while (status_ == SimulationStatus::Finished && k_ < log_grid_ && logTime(k_) <= t + tol_) record(t, x_);
       if (status_ != SimulationStatus::Finished) break;
       const bool ok = o_.integrator == Integrator::RK4 ? integrateRk4(t, seg_end) : integrateDopri(t, seg_end);
@@ -268,7 +308,7 @@ class Run {
 
   /// Appends the log row for state x at time t (τ: the held torque).
   void record(double t, const State& x) {
-    if (!plant_.acceleration(x)) {
+    if (!plant_.acceleration(x, t)) {
       fail(SimulationStatus::NumericalFailure, t, plant_.failure);
       return;
     }
@@ -417,6 +457,8 @@ class Run {
     }
     r.log = std::move(log_);
     summary_.rhs_evaluations = plant_.evaluations;
+    summary_.controller_calls += plant_.controller_calls;
+    summary_.saturated_controls += plant_.saturated_controls;
     r.summary = summary_;
     return r;
   }
@@ -431,6 +473,7 @@ class Run {
   VecX q_, qd_;
   double t0_ = 0, t_end_ = 0, Tc_ = 0, Tl_ = 0, tol_ = 0;
   long segments_ = 0;
+  bool continuous_ = false;
   Eigen::Index log_grid_ = 0;
   Eigen::Index k_ = 0;  // next log row
   SimulationLog log_;

@@ -24,6 +24,18 @@ enum class Integrator {
   DormandPrince,
 };
 
+/// When the controller is evaluated (spec/40 §7 general rules).
+enum class ControllerEvaluation {
+  /// At the control instants t0 + k·T_s, the torque held until the next one (zero-order hold).
+  Sampled,
+  /// At every stage of the integrator (every right-hand-side evaluation) with the stage's time
+  /// and state, so the loop is the continuous-time closed loop. Only for controllers whose
+  /// compute() is a function of (t, q, q̇) alone: the stages are not in time order, so a law
+  /// that advances internal state per call (integrators, filters, adaptation, model stages)
+  /// would be corrupted. The caller must ensure this; control_period then only sets the log grid.
+  Continuous,
+};
+
 enum class TorqueLimitMode {
   Off,        ///< apply the controller's torque unchanged
   FromRobot,  ///< clip τ_i to ±robot.joints[i].limits.tau_max
@@ -51,6 +63,8 @@ struct SimulationOptions {
   /// T_s: the controller is called at t0 + k·T_s and its torque held until the next call
   /// (zero-order hold). Default 1 ms, the book's torque period (spec/40 §5, RT-1).
   double control_period = 1e-3;
+  /// Sampled (default) or Continuous (see ControllerEvaluation).
+  ControllerEvaluation evaluation = ControllerEvaluation::Sampled;
   /// Log samples at t0 + k·log_period, plus one at the end time. 0 means: at every control instant.
   double log_period = 0.0;
   /// Also log the kinetic, potential and total energy at each sample.

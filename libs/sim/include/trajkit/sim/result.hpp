@@ -37,7 +37,7 @@ struct SimulationSummary {
   long rejected_steps = 0;    ///< rejected by the error control (Dormand–Prince only)
   long rhs_evaluations = 0;   ///< forward-dynamics calls by the integrator
   long controller_calls = 0;
-  long saturated_controls = 0;///< control instants at which the torque limits clipped τ
+  long saturated_controls = 0;///< control instants (continuous evaluation: evaluations) at which the torque limits clipped τ
   double wall_time = 0;       ///< s
 
   /// e.g. "1234 steps (5 rejected), 7410 f-evals, 1000 controller calls, 0 saturated, wall 0.012 s"

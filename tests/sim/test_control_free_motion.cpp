@@ -63,9 +63,10 @@ TEST(Rmac, OrientationErrorsT15) {
   }
 }
 
-// T-16: position error e(0)(1 + 10t)e^{−10t} with k1 = 20, k2 = 100 and the exact model
-// (sampled at 0.1 ms: the deviation is the ZOH error only).
-TEST(Rmac, PositionErrorFollowsTheModelT16) {
+// T-16: REF-ARM2 tracking x_a = (1 + 0.2 cos t, 0.8 + 0.2 sin t) with RMAC, k1 = 20, k2 = 100,
+// the exact model, e(0) = (0.05, −0.02), ė(0) = 0, 2 s; returns the largest deviation of the
+// position error from e(0)(1 + 10t)e^{−10t} over the log rows.
+double t16Deviation(const SimulationOptions& o, Eigen::Index* rows = nullptr) {
   const Robot arm = ctltest::refArm2();
   TaskSpace task;
   task.rows = {0, 1};
@@ -83,8 +84,9 @@ TEST(Rmac, PositionErrorFollowsTheModelT16) {
   in.q0 = Eigen::Vector2d(q1, q2);
   const MatX J = jacobian<double>(arm, in.q0, JacobianFrame::World).topRows(2);
   in.qd0 = J.lu().solve(Eigen::Vector2d(0, 0.2));  // ẋ(0) = ẋ_a(0)
-  const SimulationResult r = simulate(arm, c, in, ctltest::rk4(2, 1e-4, 1e-4));
-  ASSERT_TRUE(r.ok());
+  const SimulationResult r = simulate(arm, c, in, o);
+  EXPECT_TRUE(r.ok()) << r.message;
+  if (rows) *rows = r.log.size();
   VecX a(2), ad(2), add(2);
   double worst = 0;
   for (Eigen::Index k = 0; k < r.log.size(); ++k) {
@@ -94,42 +96,22 @@ TEST(Rmac, PositionErrorFollowsTheModelT16) {
     const Eigen::Vector2d e = a - x.head<2>(), model = Eigen::Vector2d(0.05, -0.02) * (1 + 10 * t) * std::exp(-10 * t);
     worst = std::max(worst, (e - model).cwiseAbs().maxCoeff());
   }
-  EXPECT_LE(worst, 5e-5);  // the zero-order hold at 0.1 ms is the only deviation
+  return worst;
 }
 
-// T-16 as the spec states it: continuous evaluation (the law at every RK4 stage), RK4 1 ms;
-// the error follows e(0)(1 + 10t)e^{−10t} to 1e−8 on [0, 2] s.
+// Sampled at 0.1 ms: the deviation is the zero-order hold's error only.
+TEST(Rmac, PositionErrorFollowsTheModelT16) {
+  EXPECT_LE(t16Deviation(ctltest::rk4(2, 1e-4, 1e-4)), 5e-5);
+}
+
+// As the spec states it: continuous evaluation (the law at every RK4 stage), RK4 1 ms; the error
+// follows the model to 1e−8 on [0, 2] s.
 TEST(Rmac, PositionErrorFollowsTheModelT16Continuous) {
-  const Robot arm = ctltest::refArm2();
-  TaskSpace task;
-  task.rows = {0, 1};
-  const Reference ref(2, [](double t, VecX& x, VecX& xd, VecX& xdd) {
-    x << 1.0 + 0.2 * std::cos(t), 0.8 + 0.2 * std::sin(t);
-    xd << -0.2 * std::sin(t), 0.2 * std::cos(t);
-    xdd << -0.2 * std::cos(t), -0.2 * std::sin(t);
-  }, 2);
-  Rmac c(arm, task, ref, 20, 100);
-  const Eigen::Vector2d p(1.2 - 0.05, 0.8 + 0.02);
-  const double c2 = (p.squaredNorm() - 2) / 2, q2 = std::acos(c2);
-  const double q1 = std::atan2(p.y(), p.x()) - std::atan2(std::sin(q2), 1 + c2);
-  SimulationInput in;
-  in.q0 = Eigen::Vector2d(q1, q2);
-  const MatX J = jacobian<double>(arm, in.q0, JacobianFrame::World).topRows(2);
-  in.qd0 = J.lu().solve(Eigen::Vector2d(0, 0.2));  // ẋ(0) = ẋ_a(0)
   SimulationOptions o = ctltest::rk4(2, 1e-3, 1e-3);
   o.evaluation = ControllerEvaluation::Continuous;
-  const SimulationResult r = simulate(arm, c, in, o);
-  ASSERT_TRUE(r.ok()) << r.message;
-  VecX a(2), ad(2), add(2);
-  double worst = 0;
-  for (Eigen::Index k = 0; k < r.log.size(); ++k) {
-    const double t = r.log.t[k];
-    ref.evaluate(t, a, ad, add);
-    const Vec3 x = forwardKinematics<double>(arm, VecX(r.log.q.row(k).transpose())).p;
-    const Eigen::Vector2d e = a - x.head<2>(), model = Eigen::Vector2d(0.05, -0.02) * (1 + 10 * t) * std::exp(-10 * t);
-    worst = std::max(worst, (e - model).cwiseAbs().maxCoeff());
-  }
-  EXPECT_EQ(r.log.size(), 2001);
+  Eigen::Index rows = 0;
+  const double worst = t16Deviation(o, &rows);
+  EXPECT_EQ(rows, 2001);
   EXPECT_LE(worst, 1e-8);
   std::printf("T-16 continuous: worst deviation from the error model %.3e m\n", worst);
 }

@@ -287,52 +287,14 @@ TEST(Opspace, FreeMotionFollowsTheDecoupledErrorModel) {
   EXPECT_LE(previous, 1e-4);
 }
 
-// T-25: goal-only motion from rest at the TCP (1.15, 0.6) to (0.2, 1.5): a straight line at
-// ≤ v_max, then the goal. The spec's tolerances (speed ≤ v_max(1 + 1e−6), line deviation
-// < 1e−6 m) are those of the continuous law; the simulator holds the torque over T_s, which
-// adds a deviation of first order in T_s (checked here: 1 ms → 0.1 ms shrinks it ≥ 6×).
-TEST(Opspace, GoalOnlyStraightLineT25) {
-  const Robot arm = ctltest::refArm2();
-  const Eigen::Vector2d goal(0.2, 1.5), x0(1.15, 0.6);
-  OpspaceMotionGains g = motionGains(2, 100, 20);
-  g.v_max = 0.5;
-  SimulationInput in;
-  in.q0 = arm2Ik(x0.x(), x0.y());
-  in.qd0 = VecX::Zero(2);
-  const Eigen::Vector2d d = (goal - x0).normalized();
-  double prev_dev = 0, prev_over = 0;
-  for (double Ts : {1e-3, 1e-4}) {
-    OpspaceFree c(arm, planarTask(), ctltest::constant(goal, 5), g);
-    const SimulationResult r = simulate(arm, c, in, ctltest::rk4(5, Ts, Ts));
-    ASSERT_TRUE(r.ok()) << r.message;
-    double max_speed = 0, max_dev = 0;
-    for (Eigen::Index k = 0; k < r.log.size(); ++k) {
-      const VecX q = r.log.q.row(k).transpose(), qd = r.log.qd.row(k).transpose();
-      const Eigen::Vector2d x = forwardKinematics<double>(arm, q).p.head<2>();
-      const Eigen::Vector2d v = jacobian<double>(arm, q, JacobianFrame::World).topRows(2) * qd;
-      max_speed = std::max(max_speed, v.norm());
-      const Eigen::Vector2d dx = x - x0;
-      max_dev = std::max(max_dev, (dx - dx.dot(d) * d).norm());
-    }
-    const double over = max_speed / 0.5 - 1;
-    EXPECT_GT(max_speed, 0.5 * (1 - 1e-3));  // the limit is reached (cruise phase)
-    EXPECT_LT((goal - forwardKinematics<double>(arm, r.q_final).p.head<2>()).norm(), 1e-6);
-    if (Ts == 1e-4) {
-      EXPECT_LE(max_dev, prev_dev / 6);
-      EXPECT_LE(over, std::max(prev_over / 6, 1e-6));
-      EXPECT_LE(max_dev, 2e-5);
-      EXPECT_LE(over, 5e-5);
-    }
-    prev_dev = max_dev;
-    prev_over = over;
-  }
-}
+// T-25: goal-only motion of REF-ARM2 from rest at the TCP (1.15, 0.6) to (0.2, 1.5) with
+// v_max = 0.5, K_P = 100, K_V = 20, exact model, 5 s: a straight line at ≤ v_max, then the goal.
+struct GoalOnlyRun {
+  double max_speed = 0, max_dev = 0, final_distance = 0;
+  SimulationResult r;
+};
 
-// T-25 as the spec states it (§7.6 common setup: RK4 0.2 ms, continuous evaluation): with the
-// controller evaluated at every RK4 stage the closed loop is the continuous law, and the speed
-// stays within v_max(1 + 1e−6), the TCP within 1e−6 m of the straight line, and the goal is
-// reached to 1e−6 m.
-TEST(Opspace, GoalOnlyStraightLineT25Continuous) {
+GoalOnlyRun goalOnlyT25(const SimulationOptions& o) {
   const Robot arm = ctltest::refArm2();
   const Eigen::Vector2d goal(0.2, 1.5), x0(1.15, 0.6);
   OpspaceMotionGains g = motionGains(2, 100, 20);
@@ -342,25 +304,45 @@ TEST(Opspace, GoalOnlyStraightLineT25Continuous) {
   in.qd0 = VecX::Zero(2);
   const Eigen::Vector2d d = (goal - x0).normalized();
   OpspaceFree c(arm, planarTask(), ctltest::constant(goal, 5), g);
-  SimulationOptions o = ctltest::rk4(5, 2e-4, 2e-4);
-  o.evaluation = ControllerEvaluation::Continuous;
-  const SimulationResult r = simulate(arm, c, in, o);
-  ASSERT_TRUE(r.ok()) << r.message;
-  EXPECT_EQ(r.summary.controller_calls, 4 * r.summary.steps + r.log.size());  // every stage + every log row
-  double max_speed = 0, max_dev = 0;
-  for (Eigen::Index k = 0; k < r.log.size(); ++k) {
-    const VecX q = r.log.q.row(k).transpose(), qd = r.log.qd.row(k).transpose();
+  GoalOnlyRun run;
+  run.r = simulate(arm, c, in, o);
+  EXPECT_TRUE(run.r.ok()) << run.r.message;
+  for (Eigen::Index k = 0; k < run.r.log.size(); ++k) {
+    const VecX q = run.r.log.q.row(k).transpose(), qd = run.r.log.qd.row(k).transpose();
     const Eigen::Vector2d x = forwardKinematics<double>(arm, q).p.head<2>();
     const Eigen::Vector2d v = jacobian<double>(arm, q, JacobianFrame::World).topRows(2) * qd;
-    max_speed = std::max(max_speed, v.norm());
+    run.max_speed = std::max(run.max_speed, v.norm());
     const Eigen::Vector2d dx = x - x0;
-    max_dev = std::max(max_dev, (dx - dx.dot(d) * d).norm());
+    run.max_dev = std::max(run.max_dev, (dx - dx.dot(d) * d).norm());
   }
-  EXPECT_GT(max_speed, 0.5 * (1 - 1e-3));  // the limit is reached (cruise phase)
-  EXPECT_LE(max_speed, 0.5 * (1 + 1e-6));
-  EXPECT_LT(max_dev, 1e-6);
-  EXPECT_LT((goal - forwardKinematics<double>(arm, r.q_final).p.head<2>()).norm(), 1e-6);
-  std::printf("T-25 continuous: max speed - v_max = %.3e m/s, line deviation %.3e m\n", max_speed - 0.5, max_dev);
+  run.final_distance = (goal - forwardKinematics<double>(arm, run.r.q_final).p.head<2>()).norm();
+  EXPECT_GT(run.max_speed, 0.5 * (1 - 1e-3));  // the limit is reached (cruise phase)
+  EXPECT_LT(run.final_distance, 1e-6);
+  return run;
+}
+
+// Sampled: the simulator holds the torque over T_s, which adds a deviation of first order in T_s
+// (checked here: 1 ms → 0.1 ms shrinks it ≥ 6×).
+TEST(Opspace, GoalOnlyStraightLineT25) {
+  const GoalOnlyRun coarse = goalOnlyT25(ctltest::rk4(5, 1e-3, 1e-3)), fine = goalOnlyT25(ctltest::rk4(5, 1e-4, 1e-4));
+  const double over_coarse = coarse.max_speed / 0.5 - 1, over_fine = fine.max_speed / 0.5 - 1;
+  EXPECT_LE(fine.max_dev, coarse.max_dev / 6);
+  EXPECT_LE(over_fine, std::max(over_coarse / 6, 1e-6));
+  EXPECT_LE(fine.max_dev, 2e-5);
+  EXPECT_LE(over_fine, 5e-5);
+}
+
+// As the spec states it (§7.6 common setup: RK4 0.2 ms, continuous evaluation): with the
+// controller evaluated at every RK4 stage the closed loop is the continuous law: speed within
+// v_max(1 + 1e−6), the TCP within 1e−6 m of the straight line, the goal reached to 1e−6 m.
+TEST(Opspace, GoalOnlyStraightLineT25Continuous) {
+  SimulationOptions o = ctltest::rk4(5, 2e-4, 2e-4);
+  o.evaluation = ControllerEvaluation::Continuous;
+  const GoalOnlyRun run = goalOnlyT25(o);
+  EXPECT_EQ(run.r.summary.controller_calls, 4 * run.r.summary.steps + run.r.log.size());  // every stage + every log row
+  EXPECT_LE(run.max_speed, 0.5 * (1 + 1e-6));
+  EXPECT_LT(run.max_dev, 1e-6);
+  std::printf("T-25 continuous: max speed - v_max = %.3e m/s, line deviation %.3e m\n", run.max_speed - 0.5, run.max_dev);
 }
 
 // (6.123) on the PUMA 560 with a position-only task (3 of 6 DoF), friction neglected, set

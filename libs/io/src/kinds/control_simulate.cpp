@@ -597,6 +597,27 @@ nlohmann::json opspaceReport(const ControllerSetup& setup, const MatX& sig, cons
   return op;
 }
 
+/// `evaluation: sampled | continuous` (spec/40 §7, §9). Continuous evaluation calls the law at
+/// every RK stage, out of time order, so it is open only to the memoryless laws: those whose
+/// compute() is a function of (t, q, q̇) alone, without integrals, filters, adaptation or a
+/// model stage held over model_period.
+void readEvaluation(const Value& root, const Value& cv, const std::string& type, double model_period, SimulationOptions& o) {
+  const auto ev = root.find("evaluation");
+  if (!ev || ev->choice({"sampled", "continuous"}) == "sampled") return;
+  static const std::vector<std::string> kMemoryless = {"computed_torque", "rmac", "stiffness", "impedance", "opspace_free",
+                                                       "opspace_redundant"};
+  std::string allowed;
+  for (const std::string& t : kMemoryless) allowed += (allowed.empty() ? "" : ", ") + t;
+  const std::string why = "evaluation: continuous calls the controller at every integrator stage, which only a memoryless law allows (" +
+                          allowed + ", without integral gain or model_period)";
+  if (std::find(kMemoryless.begin(), kMemoryless.end(), type) == kMemoryless.end())
+    ev->fail(why + "; '" + type + "' has internal state: use evaluation: sampled");
+  for (const char* integral : {"KI", "Ki", "poles"})
+    if (cv.has(integral)) ev->fail(why + "; '" + integral + "' adds an integral state: use evaluation: sampled");
+  if (model_period > 0) ev->fail(why + "; model_period holds a model stage: use evaluation: sampled");
+  o.evaluation = ControllerEvaluation::Continuous;
+}
+
 }  // namespace
 
 ProblemKind controlSimulateKind() {
@@ -604,7 +625,7 @@ ProblemKind controlSimulateKind() {
   kind.name = "control.simulate";
   kind.summary = "a controller of the book (computed torque, PID, Slotine-Li, impedance, hybrid, ...) in closed loop";
   kind.keys = {"robot", "reference", "controller", "model_estimate", "environment", "initial", "duration",
-               "control_period", "model_period", "integrator", "log_period", "torque_limits", "terms"};
+               "control_period", "evaluation", "model_period", "integrator", "log_period", "torque_limits", "terms"};
   kind.parse = [](const Value& root, const ProblemContext& context) -> Job {
     const Robot robot = context.robot(root);
     const int n = robot.dof();
@@ -637,6 +658,7 @@ ProblemKind controlSimulateKind() {
     const double model_period = root.has("model_period") ? root.at("model_period", "the model-stage period in s").positive() : 0.0;
     if (model_period > 0 && model_period < o.control_period * (1 - 1e-9))
       root.at("model_period", "").fail("the model stage cannot run faster than the torque stage (control_period)");
+    readEvaluation(root, cv, type, model_period, o);
     if (root.has("log_period")) root.at("log_period", "").fail("control.simulate logs at every control instant; log_period is not used");
     o.duration = root.has("duration") ? root.at("duration", "the simulated time in s").positive() : ref->duration();
     if (!(o.duration > 0)) rv.fail("the reference spans no time; give 'duration'");
@@ -702,8 +724,19 @@ ProblemKind controlSimulateKind() {
       // Controller signals per row (the end-time row repeats the last control instant).
       const std::vector<std::string> signalNames = controller->signalNames();
       MatX sig(N, static_cast<Eigen::Index>(signalNames.size()));
-      for (Eigen::Index k = 0; k < N && sig.cols(); ++k)
-        sig.row(k) = rec.rows()[static_cast<std::size_t>(std::min<Eigen::Index>(k, static_cast<Eigen::Index>(rec.rows().size()) - 1))].transpose();
+      if (o.evaluation == ControllerEvaluation::Continuous) {
+        // A memoryless law: its signals at each log row are those of a call at that row's state.
+        VecX tau(n), row;
+        for (Eigen::Index k = 0; k < N && sig.cols(); ++k) {
+          tau.setZero();
+          controller->compute(log.t[k], log.q.row(k).transpose(), log.qd.row(k).transpose(), tau);
+          controller->signals(row);
+          sig.row(k) = row.transpose();
+        }
+      } else {
+        for (Eigen::Index k = 0; k < N && sig.cols(); ++k)
+          sig.row(k) = rec.rows()[static_cast<std::size_t>(std::min<Eigen::Index>(k, static_cast<Eigen::Index>(rec.rows().size()) - 1))].transpose();
+      }
 
       nlohmann::json& j = out.result();
       j["robot"] = robot.name;
@@ -712,6 +745,7 @@ ProblemKind controlSimulateKind() {
       j["final_time"] = r.final_time;
       j["samples"] = N;
       j["control_period"] = o.control_period;
+      j["evaluation"] = o.evaluation == ControllerEvaluation::Continuous ? "continuous" : "sampled";
       j["model_period"] = model_period > 0 ? model_period : o.control_period;
       j["q_final"] = toJson(r.q_final);
       j["tracking"] = errorStatistics(err);

@@ -116,5 +116,16 @@ TEST(Rmac, PositionErrorFollowsTheModelT16Continuous) {
   std::printf("T-16 continuous: worst deviation from the error model %.3e m\n", worst);
 }
 
+// Continuous evaluation with the error-controlled Dormand–Prince integrator: the same ODE, so
+// the same error model to the integrator's tolerance.
+TEST(Rmac, PositionErrorFollowsTheModelT16ContinuousDormandPrince) {
+  SimulationOptions o;
+  o.duration = 2;
+  o.control_period = 1e-3;
+  o.abs_tol = o.rel_tol = 1e-11;
+  o.evaluation = ControllerEvaluation::Continuous;
+  EXPECT_LE(t16Deviation(o), 1e-8);
+}
+
 }  // namespace
 }  // namespace trajkit

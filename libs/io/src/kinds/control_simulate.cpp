@@ -608,7 +608,7 @@ void readEvaluation(const Value& root, const Value& cv, const std::string& type,
                                                        "opspace_redundant"};
   std::string allowed;
   for (const std::string& t : kMemoryless) allowed += (allowed.empty() ? "" : ", ") + t;
-  const std::string why = "evaluation: continuous calls the controller at every integrator stage, which only a memoryless law allows (" +
+  const std::string why = "continuous evaluation calls the controller at every integrator stage, which only a memoryless law allows (" +
                           allowed + ", without integral gain or model_period)";
   if (std::find(kMemoryless.begin(), kMemoryless.end(), type) == kMemoryless.end())
     ev->fail(why + "; '" + type + "' has internal state: use evaluation: sampled");

@@ -12,6 +12,9 @@
 #include "trajkit/control/free_motion.hpp"
 #include "trajkit/control/joint_control.hpp"
 #include "trajkit/control/mrac.hpp"
+#include "trajkit/control/opspace_constrained.hpp"
+#include "trajkit/control/opspace_free.hpp"
+#include "trajkit/control/opspace_redundant.hpp"
 #include "trajkit/control/slotine_li.hpp"
 #include "trajkit/control/slotine_li_cartesian.hpp"
 #include "trajkit/control/slotine_li_constrained.hpp"
@@ -186,6 +189,35 @@ std::unique_ptr<Controller> make(const std::string& type) {
     g.Kvf = 100 * six;
     return std::make_unique<SlotineLiConstrained>(puma(), task6(), cartesianReference(), g, table(), noFriction());
   }
+  if (type.rfind("opspace_", 0) == 0) {
+    OpspaceMotionGains m;
+    if (type == "opspace_redundant") {
+      TaskSpace t3 = task6();
+      t3.rows = {0, 1, 2};
+      const Vec3 p = forwardKinematics<double>(puma(), start()).p;
+      const Reference r3(3, [p](double t, VecX& x, VecX& xd, VecX& xdd) {
+        x << p.x() + 0.02 * std::sin(t), p.y(), p.z();
+        xd << 0.02 * std::cos(t), 0, 0;
+        xdd << -0.02 * std::sin(t), 0, 0;
+      }, 10);
+      m.Kp = VecX::Constant(3, 100);
+      m.Kv = VecX::Constant(3, 20);
+      return std::make_unique<OpspaceRedundant>(puma(), t3, r3, m, 10.0);
+    }
+    m.Kp = 100 * six;
+    m.Kv = 20 * six;
+    if (type == "opspace_free") return std::make_unique<OpspaceFree>(puma(), task6(), cartesianReference(), m);
+    OpspaceForceGains f;
+    VecX s = six;
+    s[2] = 0;
+    f.S = s.asDiagonal();
+    f.Kvf = 50 * six;
+    f.KPF = 0.5 * six;
+    f.KIF = 10 * six;
+    f.F_a = VecX::Zero(6);
+    f.F_a[2] = -10;
+    return std::make_unique<OpspaceConstrained>(puma(), task6(), cartesianReference(), m, f, table());
+  }
   HybridGains g;
   g.S = six;
   g.S[2] = 0;
@@ -203,7 +235,8 @@ std::unique_ptr<Controller> make(const std::string& type) {
 
 const char* kTypes[] = {"computed_torque", "joint_pid", "slotine_li_joint", "impedance", "hybrid",
                         "stiffness", "decentralized_servo", "sliding_robot", "perturbation_lq", "mrac",
-                        "rmac", "slotine_li_cartesian", "slotine_li_constrained"};
+                        "rmac", "slotine_li_cartesian", "slotine_li_constrained", "opspace_free", "opspace_constrained",
+                        "opspace_redundant"};
 
 // µs per compute() at a fixed state (time advancing by 1 ms per call, restarting after 10 s).
 void BM_ControllerCompute(benchmark::State& state) {
@@ -222,7 +255,7 @@ void BM_ControllerCompute(benchmark::State& state) {
     benchmark::DoNotOptimize(tau.data());
   }
 }
-BENCHMARK(BM_ControllerCompute)->DenseRange(0, 12)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ControllerCompute)->DenseRange(0, 15)->Unit(benchmark::kMicrosecond);
 
 // A 10 s closed loop at 1 kHz (RK4, one step per control period); counter sim_s_per_wall_s.
 void BM_ClosedLoop10s(benchmark::State& state) {
@@ -235,6 +268,8 @@ void BM_ClosedLoop10s(benchmark::State& state) {
   o.step = 1e-3;
   if (type == "hybrid" || type == "stiffness" || type == "slotine_li_constrained") o.environment = table();
   if (frictionFree(type)) o.dynamics = noFriction();
+  }
+  if (type == "hybrid" || type == "opspace_constrained") o.environment = table();
   SimulationInput in;
   in.q0 = start();
   in.qd0 = VecX::Zero(6);
@@ -249,7 +284,7 @@ void BM_ClosedLoop10s(benchmark::State& state) {
   state.counters["sim_s_per_wall_s"] = 10.0 * static_cast<double>(state.iterations()) / wall;
 }
 // A loop that fails (e.g. the untuned adaptive laws) is reported as an error, not timed.
-BENCHMARK(BM_ClosedLoop10s)->DenseRange(0, 12)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_ClosedLoop10s)->DenseRange(0, 15)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 }  // namespace trajkit

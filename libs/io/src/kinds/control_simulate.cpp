@@ -22,6 +22,9 @@
 #include "trajkit/core/error.hpp"
 #include "trajkit/dynamics/crba.hpp"
 #include "trajkit/control/mrac.hpp"
+#include "trajkit/control/opspace_constrained.hpp"
+#include "trajkit/control/opspace_free.hpp"
+#include "trajkit/control/opspace_redundant.hpp"
 #include "trajkit/sim/signal_recorder.hpp"
 #include "trajkit/dynamics/regressor.hpp"
 #include "trajkit/kinematics/jacobian.hpp"
@@ -33,7 +36,8 @@ namespace {
 
 // The controller types of spec/40 §9 this kind runs, by family.
 const std::vector<std::string> kJointTypes = {"decentralized_servo", "computed_torque", "joint_pid", "sliding_siso", "sliding_robot", "perturbation_lq", "slotine_li_joint", "mrac"};
-const std::vector<std::string> kCartesianTypes = {"rmac", "slotine_li_cartesian", "slotine_li_constrained", "stiffness", "impedance", "hybrid"};
+const std::vector<std::string> kCartesianTypes = {"rmac", "slotine_li_cartesian", "slotine_li_constrained", "stiffness", "impedance", "hybrid",
+                                                  "opspace_free", "opspace_constrained", "opspace_redundant"};
 
 bool isCartesian(const std::string& type) {
   return std::find(kCartesianTypes.begin(), kCartesianTypes.end(), type) != kCartesianTypes.end();
@@ -177,18 +181,28 @@ std::string requireKnownType(const Value& tv) {
   return type;
 }
 
+// What result.json reports of an operational-space controller (spec/40 §3.6).
+struct OpspaceReport {
+  bool active = false;
+  double v_max = 0;         // > 0: goal-only motion (6.89)–(6.91)
+  double eps = 0;           // the singular region D_eps (6.128); 0: off
+  Eigen::Index signal = 0;  // the column of the controller signal "eta" (then w, singular)
+};
+
 struct ControllerSetup {
   std::string type;
   double control_period = 1e-3, duration = 0;  // inputs of the designs that sample the reference
   std::function<std::unique_ptr<Controller>()> make;
   TaskSpace task;           // Cartesian controllers
   VecX S;                   // hybrid selection (empty otherwise)
+  MatX Smat;                // a non-diagonal selection (opspace_constrained with Sigma_f, A_f)
   VecX F_a;                 // hybrid force reference
   SlotineLiGains slotine;   // for the Lyapunov function
   std::vector<ServoDesign> servo;  // decentralized servo: the designs
   VecX Dbar;
   double eta = 0;           // sliding_siso: for the reaching-time bound (5.101)
   nlohmann::json design;    // what the controller's design computed (written as result.json "design")
+  OpspaceReport opspace;    // operational-space controllers
 };
 
 /// The robust term (7.42) and dead zone (7.46) keys shared by both Slotine–Li forms.
@@ -197,6 +211,106 @@ void readSlotineLiRobust(const Value& c, int n, SlotineLiGains& g) {
   if (c.has("phi")) g.phi = readGain(c, "phi", n, true);
   g.dead_zone = c.has("dead_zone") && c.at("dead_zone", "").boolean();
   if (g.dead_zone && g.phi.size() == 0) c.at("dead_zone", "").fail("the adaptation dead zone needs the layer widths 'phi'");
+}
+
+/// The operational-space family (spec/40 §3.6, §9): opspace_free (6.86)–(6.92),
+/// opspace_constrained (6.101), opspace_redundant (6.123); setup.task is read already.
+void readOpspace(const Value& c, const std::string& type, const Robot& model, const Reference& ref,
+                 const std::vector<ContactPlane>& env, int n, const DynamicsOptions& terms, ControllerSetup& setup) {
+  const bool constrained = type == "opspace_constrained", redundant = type == "opspace_redundant";
+  std::vector<std::string> keys = {"type", "task", "orientation", "Kp", "Kv", "Ki", "v_max", "singular_eps", "kv_stab"};
+  if (constrained)
+    for (const char* k : {"S", "Sigma_f", "A_f", "Sigma_tau", "A_tau", "Kvf", "KPF", "KIF", "lim", "F_a", "impact_duration"}) keys.emplace_back(k);
+  c.allowKeys(keys);
+  const int m = setup.task.dim();
+  const Value where = c.has("task") ? c.at("task", "") : c;
+  if (redundant && m >= n)
+    where.fail("opspace_redundant needs fewer task axes than joints (" + std::to_string(n) + "), got " + std::to_string(m) +
+               " (as many: opspace_free or opspace_constrained)");
+  if (!redundant && m != n)
+    where.fail(type + " is the non-redundant method: as many task axes as joints (" + std::to_string(n) + "), got " +
+               std::to_string(m) + (m < n ? " (fewer: opspace_redundant)" : ""));
+  if (constrained && env.empty()) c.fail("opspace_constrained needs an 'environment' to push against (and to sense the force)");
+  OpspaceMotionGains g;
+  g.Kp = readGain(c, "Kp", m, false);
+  g.Kv = readGain(c, "Kv", m, false);
+  if (c.has("v_max")) {
+    g.v_max = c.at("v_max", "the speed limit of the goal-only motion (6.91), m/s").positive();
+    if (c.has("Ki")) c.at("Ki", "").fail("the goal-only motion (6.89) has no integral gain; drop 'Ki' or 'v_max'");
+  } else {
+    g.Ki = readGain(c, "Ki", m, true, 0.0);
+  }
+  OpspaceSingularRegion sr;
+  double kv_stab = 0;
+  if (c.has("kv_stab")) kv_stab = c.at("kv_stab", "the null-space damping k_v,stab > 0 (6.120)").positive();
+  if (c.has("singular_eps")) {
+    sr.eps = c.at("singular_eps", "the singular region |det J| <= eps (6.128)").positive();
+    if (!c.has("kv_stab")) c.at("singular_eps", "").fail("the singular region damps the singular direction: give 'kv_stab' (6.120)");
+    sr.kv_stab = kv_stab;
+  } else if (redundant && !c.has("kv_stab")) {
+    c.at("kv_stab", "the null-space damping k_v,stab > 0 of (6.120)");  // fails: missing
+  } else if (!redundant && c.has("kv_stab")) {
+    c.at("kv_stab", "").fail("kv_stab damps the null space of a redundant robot or the singular direction inside 'singular_eps'; give 'singular_eps' too");
+  }
+  if (redundant)
+    for (int i = 0; i < m; ++i)
+      if (kv_stab > g.Kv[i])
+        c.at("kv_stab", "").fail("expected kv_stab <= Kv (D of (6.125) is positive definite for k_v >= k_v,stab > 0)");
+  if (auto o = c.find("orientation")) setup.task.R_a = o->rotation();
+  setup.opspace = {true, g.v_max, sr.eps, constrained ? m : 0};
+  const TaskSpace task = setup.task;
+  if (type == "opspace_free") {
+    setup.make = [=] { return std::make_unique<OpspaceFree>(model, task, ref, g, sr, terms); };
+  } else if (redundant) {
+    setup.make = [=] { return std::make_unique<OpspaceRedundant>(model, task, ref, g, kv_stab, sr, terms); };
+  } else {
+    OpspaceForceGains f;
+    const bool spec = c.has("Sigma_f") || c.has("Sigma_tau") || c.has("A_f") || c.has("A_tau");
+    if (spec == c.has("S"))
+      c.fail("give the selection either as 'S' (1 motion, 0 force per task axis) or as 'Sigma_f' [, 'A_f', 'Sigma_tau', 'A_tau'] (6.76)-(6.78)");
+    if (!spec) {
+      const Value sv = c.at("S", "");
+      const VecX S = sv.vector(m);
+      for (int i = 0; i < m; ++i)
+        if (S[i] != 0 && S[i] != 1) sv.fail("expected 0 (force) or 1 (motion) per task axis");
+      f.S = S.asDiagonal();
+      setup.S = S;
+    } else {
+      // (6.78a) S = blkdiag(A_f^T Sigma_f A_f, A_tau^T Sigma_tau A_tau), restricted to the task axes.
+      TaskSpec ts;
+      auto sigma = [&](const char* key, Vec3& out) {
+        if (!c.has(key)) return;
+        const Value v = c.at(key, "");
+        out = Vec3(v.vector(3));
+        for (int i = 0; i < 3; ++i)
+          if (out[i] != 0 && out[i] != 1) v.fail("expected 0 (force) or 1 (free motion) per K_f axis (6.76)");
+      };
+      sigma("Sigma_f", ts.Sigma_f);
+      sigma("Sigma_tau", ts.Sigma_tau);
+      // A_f as in the spec: it maps K_0 into K_f coordinates, its rows are the K_f axes in K_0.
+      if (auto a = c.find("A_f")) ts.A_f = a->rotation();
+      if (auto a = c.find("A_tau")) ts.A_tau = a->rotation();
+      const Mat6 S6 = selectionMatrix(ts);
+      f.S = MatX(m, m);
+      for (int i = 0; i < m; ++i) {
+        const int r = setup.task.rows[static_cast<std::size_t>(i)];
+        for (int j = 0; j < m; ++j) f.S(i, j) = S6(r, setup.task.rows[static_cast<std::size_t>(j)]);
+        for (int k = 0; k < 6; ++k)
+          if (std::find(setup.task.rows.begin(), setup.task.rows.end(), k) == setup.task.rows.end() && std::abs(S6(r, k)) > 1e-12)
+            c.at(c.has("A_f") ? "A_f" : "Sigma_f", "").fail(std::string("the selection couples the task axis '") + kAxisNames[r] +
+                                                             "' with '" + kAxisNames[k] + "', which is not in the task");
+      }
+      setup.Smat = f.S;
+    }
+    f.Kvf = readGain(c, "Kvf", m, true, 0.0);
+    f.KPF = readGain(c, "KPF", m, true, 0.0);
+    f.KIF = readGain(c, "KIF", m, true, 0.0);
+    f.lim = readGain(c, "lim", m, false, std::numeric_limits<double>::infinity());
+    f.F_a = c.at("F_a", "the force reference per task axis (robot on environment), N").vector(m);
+    if (c.has("impact_duration")) f.impact_duration = c.at("impact_duration", "the impact transient in s (F*_aktiv = 0)").nonNegative();
+    setup.F_a = f.F_a;
+    setup.make = [=] { return std::make_unique<OpspaceConstrained>(model, task, ref, g, f, env, sr, terms); };
+  }
 }
 
 ControllerSetup readController(const Value& c, const Robot& model, const Reference& ref, double model_period,
@@ -462,6 +576,8 @@ ControllerSetup readController(const Value& c, const Robot& model, const Referen
       if (auto o = c.find("orientation")) setup.task.R_a = o->rotation();
       const TaskSpace task = setup.task;
       setup.make = [=] { return std::make_unique<Impedance>(model, task, ref, Kp, Kv); };
+    } else if (type.rfind("opspace_", 0) == 0) {
+      readOpspace(c, type, model, ref, env, n, o.dynamics, setup);  // the model with the plant's terms
     } else {  // hybrid
       c.allowKeys({"type", "task", "orientation", "S", "KP", "KD", "KI", "KPF", "KIF", "lim", "Kvf", "F_a"});
       if (m != n)
@@ -496,6 +612,65 @@ nlohmann::json errorStatistics(const MatX& e) {
   return {{"max_abs_error", s["max_abs"]}, {"rms_error", s["rms"]}};
 }
 
+/// result.json "opspace": the singularity measure w (6.128) and the samples inside D_eps; for
+/// the goal-only motion (6.89)–(6.91) the task speed against v_max, the deviation from the
+/// straight line x(0) → goal (the reference at the end) and the final distance (position axes).
+nlohmann::json opspaceReport(const ControllerSetup& setup, const MatX& sig, const MatX& x, const MatX& xdot, const MatX& xref) {
+  const OpspaceReport& r = setup.opspace;
+  const Eigen::Index N = sig.rows(), c0 = r.signal;
+  nlohmann::json op;
+  op["singularity_measure"] = {{"min", sig.col(c0 + 1).minCoeff()}, {"max", sig.col(c0 + 1).maxCoeff()},
+                               {"final", sig(N - 1, c0 + 1)}};
+  if (r.eps > 0) {
+    const Eigen::Index inside = (sig.col(c0 + 2).array() > 0.5).count();
+    op["singular_region"] = {{"eps", r.eps}, {"samples_inside", inside},
+                             {"note", "inside D_eps the singular direction is not tracked: it is damped and moved out of the region"}};
+  }
+  if (r.v_max > 0) {
+    std::vector<Eigen::Index> pos;
+    for (std::size_t i = 0; i < setup.task.rows.size(); ++i)
+      if (setup.task.rows[i] < 3) pos.push_back(static_cast<Eigen::Index>(i));
+    auto positions = [&](const MatX& M, Eigen::Index k) {
+      VecX v(static_cast<Eigen::Index>(pos.size()));
+      for (std::size_t i = 0; i < pos.size(); ++i) v[static_cast<Eigen::Index>(i)] = M(k, pos[i]);
+      return v;
+    };
+    const VecX x0 = positions(x, 0), goal = positions(xref, N - 1);
+    const VecX d = (goal - x0).normalized();
+    double max_speed = 0, max_dev = 0;
+    for (Eigen::Index k = 0; k < N; ++k) {
+      max_speed = std::max(max_speed, positions(xdot, k).norm());
+      const VecX dx = positions(x, k) - x0;
+      max_dev = std::max(max_dev, (dx - dx.dot(d) * d).norm());
+    }
+    op["goal_only"] = {{"v_max", r.v_max}, {"max_speed", max_speed}, {"speed_within_limit", max_speed <= r.v_max * (1 + 1e-6)},
+                       {"max_line_deviation", max_dev}, {"final_distance", (goal - positions(x, N - 1)).norm()},
+                       {"min_eta", sig.col(c0).minCoeff()}};
+  }
+  return op;
+}
+
+/// `evaluation: sampled | continuous` (spec/40 §7, §9). Continuous evaluation calls the law at
+/// every RK stage, out of time order, so it is open only to the memoryless laws: those whose
+/// compute() is a function of (t, q, q̇) alone, without integrals, filters, adaptation or a
+/// model stage held over model_period.
+void readEvaluation(const Value& root, const Value& cv, const std::string& type, double model_period, SimulationOptions& o) {
+  const auto ev = root.find("evaluation");
+  if (!ev || ev->choice({"sampled", "continuous"}) == "sampled") return;
+  static const std::vector<std::string> kMemoryless = {"computed_torque", "rmac", "stiffness", "impedance", "opspace_free",
+                                                       "opspace_redundant"};
+  std::string allowed;
+  for (const std::string& t : kMemoryless) allowed += (allowed.empty() ? "" : ", ") + t;
+  const std::string why = "continuous evaluation calls the controller at every integrator stage, which only a memoryless law allows (" +
+                          allowed + ", without integral gain or model_period)";
+  if (std::find(kMemoryless.begin(), kMemoryless.end(), type) == kMemoryless.end())
+    ev->fail(why + "; '" + type + "' has internal state: use evaluation: sampled");
+  for (const char* integral : {"KI", "Ki", "poles"})
+    if (cv.has(integral)) ev->fail(why + "; '" + integral + "' adds an integral state: use evaluation: sampled");
+  if (model_period > 0) ev->fail(why + "; model_period holds a model stage: use evaluation: sampled");
+  o.evaluation = ControllerEvaluation::Continuous;
+}
+
 }  // namespace
 
 ProblemKind controlSimulateKind() {
@@ -503,7 +678,7 @@ ProblemKind controlSimulateKind() {
   kind.name = "control.simulate";
   kind.summary = "a controller of the book (computed torque, PID, Slotine-Li, impedance, hybrid, ...) in closed loop";
   kind.keys = {"robot", "reference", "controller", "model_estimate", "environment", "initial", "duration",
-               "control_period", "model_period", "integrator", "log_period", "torque_limits", "terms"};
+               "control_period", "evaluation", "model_period", "integrator", "log_period", "torque_limits", "terms"};
   kind.parse = [](const Value& root, const ProblemContext& context) -> Job {
     const Robot robot = context.robot(root);
     const int n = robot.dof();
@@ -536,6 +711,7 @@ ProblemKind controlSimulateKind() {
     const double model_period = root.has("model_period") ? root.at("model_period", "the model-stage period in s").positive() : 0.0;
     if (model_period > 0 && model_period < o.control_period * (1 - 1e-9))
       root.at("model_period", "").fail("the model stage cannot run faster than the torque stage (control_period)");
+    readEvaluation(root, cv, type, model_period, o);
     if (root.has("log_period")) root.at("log_period", "").fail("control.simulate logs at every control instant; log_period is not used");
     o.duration = root.has("duration") ? root.at("duration", "the simulated time in s").positive() : ref->duration();
     if (!(o.duration > 0)) rv.fail("the reference spans no time; give 'duration'");
@@ -575,7 +751,7 @@ ProblemKind controlSimulateKind() {
       const Eigen::Index N = log.size();
       const int m = cartesian ? setup.task.dim() : n;
       // Reference and error per log row.
-      MatX xref(N, m), x(N, m), err(N, m);
+      MatX xref(N, m), x(N, m), err(N, m), xdot(cartesian ? N : 0, m);
       {
         VecX a(ref->dim()), ad(ref->dim()), add(ref->dim());
         KinematicsData kin(robot);
@@ -589,6 +765,7 @@ ProblemKind controlSimulateKind() {
               if (setup.task.rows[static_cast<std::size_t>(i)] >= 3) a[i] = 0;
             xref.row(k) = a.transpose();
             x.row(k) = st.x.transpose();
+            xdot.row(k) = st.xd.transpose();
             err.row(k) = st.e.transpose();
           } else {
             xref.row(k) = a.transpose();
@@ -600,8 +777,19 @@ ProblemKind controlSimulateKind() {
       // Controller signals per row (the end-time row repeats the last control instant).
       const std::vector<std::string> signalNames = controller->signalNames();
       MatX sig(N, static_cast<Eigen::Index>(signalNames.size()));
-      for (Eigen::Index k = 0; k < N && sig.cols(); ++k)
-        sig.row(k) = rec.rows()[static_cast<std::size_t>(std::min<Eigen::Index>(k, static_cast<Eigen::Index>(rec.rows().size()) - 1))].transpose();
+      if (o.evaluation == ControllerEvaluation::Continuous) {
+        // A memoryless law: its signals at each log row are those of a call at that row's state.
+        VecX tau(n), row;
+        for (Eigen::Index k = 0; k < N && sig.cols(); ++k) {
+          tau.setZero();
+          controller->compute(log.t[k], log.q.row(k).transpose(), log.qd.row(k).transpose(), tau);
+          controller->signals(row);
+          sig.row(k) = row.transpose();
+        }
+      } else {
+        for (Eigen::Index k = 0; k < N && sig.cols(); ++k)
+          sig.row(k) = rec.rows()[static_cast<std::size_t>(std::min<Eigen::Index>(k, static_cast<Eigen::Index>(rec.rows().size()) - 1))].transpose();
+      }
 
       nlohmann::json& j = out.result();
       j["robot"] = robot.name;
@@ -610,6 +798,7 @@ ProblemKind controlSimulateKind() {
       j["final_time"] = r.final_time;
       j["samples"] = N;
       j["control_period"] = o.control_period;
+      j["evaluation"] = o.evaluation == ControllerEvaluation::Continuous ? "continuous" : "sampled";
       j["model_period"] = model_period > 0 ? model_period : o.control_period;
       j["q_final"] = toJson(r.q_final);
       j["tracking"] = errorStatistics(err);
@@ -622,11 +811,23 @@ ProblemKind controlSimulateKind() {
       } else {
         j["tracking"]["coordinates"] = "joints";
       }
-      if (setup.S.size()) {  // hybrid: the force directions
-        MatX ferr(N, m);  // the hybrid controller's signals are its sensed forces
+      if (setup.Smat.size()) {  // a rotated selection: S̃(F_a − F), S e
+        const MatX St = MatX::Identity(m, m) - setup.Smat;
+        MatX ferr(N, m), perr(N, m);
+        for (Eigen::Index k = 0; k < N; ++k) {
+          ferr.row(k) = (St * (setup.F_a - sig.row(k).head(m).transpose())).transpose();
+          perr.row(k) = (setup.Smat * err.row(k).transpose()).transpose();
+        }
+        j["force"] = {{"reference", toJson(setup.F_a)}, {"final", toJson(VecX(sig.row(N - 1).head(m).transpose()))},
+                      {"final_error", toJson(VecX(ferr.row(N - 1).transpose()))},
+                      {"rms_error", columnStatistics(ferr)["rms"]}, {"selection_S", toJson(setup.Smat)}};
+        j["tracking"]["position_directions"] = errorStatistics(perr);
+      }
+      if (setup.S.size()) {  // hybrid and opspace_constrained: the force directions
+        MatX ferr(N, m);  // the controller's signals begin with its sensed forces
         for (Eigen::Index k = 0; k < N; ++k)
           for (int i = 0; i < m; ++i) ferr(k, i) = (1 - setup.S[i]) * (setup.F_a[i] - sig(k, i));
-        VecX Ffinal = sig.row(N - 1).head(m).transpose();
+        VecX Ffinal = sig.row(N - 1).head(m).transpose();  // the sensed forces come first
         j["force"] = {{"reference", toJson(setup.F_a)}, {"final", toJson(Ffinal)},
                       {"final_error", toJson(VecX(ferr.row(N - 1).transpose()))},
                       {"rms_error", columnStatistics(ferr)["rms"]},
@@ -636,6 +837,7 @@ ProblemKind controlSimulateKind() {
           for (int i = 0; i < m; ++i) perr(k, i) = setup.S[i] * err(k, i);
         j["tracking"]["position_directions"] = errorStatistics(perr);
       }
+      if (setup.opspace.active) j["opspace"] = opspaceReport(setup, sig, x, xdot, xref);
       if (!env.empty()) {
         j["contact_force"] = {{"final", toJson(VecX(log.force.row(N - 1).transpose()))},
                               {"max_abs", columnStatistics(log.force)["max_abs"]}};

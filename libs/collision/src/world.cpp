@@ -116,6 +116,62 @@ std::pair<double, Vec3> support(const ShapeSpec& s, const Frame& T, const Vec3& 
   return {0, T.p};
 }
 
+/// Distance from x to the solid box of half sizes h at pose F, and the closest point.
+double pointBoxDistance(const Frame& F, const Vec3& h, const Vec3& x, Vec3* closest = nullptr) {
+  const Vec3 local = F.R.transpose() * (x - F.p);
+  const Vec3 c = local.cwiseMax(-h).cwiseMin(h);
+  if (closest) *closest = F * c;
+  return (local - c).norm();
+}
+
+/// Separated box–box witness points at the centre of the closest-point set when that set is a
+/// segment (an edge of one box parallel to a face or edge of the other, as a gripper parallel to a
+/// target face): the exact mesh distance returns an end of the segment, where d is only
+/// directionally differentiable; at the midpoint the witness gradient of §S4.5 equals the
+/// central difference (d(±δ) picks the two ends, whose mean is the midpoint's rate).
+void centreBoxWitness(const Frame& Fa, const Vec3& ha, const Frame& Fb, const Vec3& hb, SignedDistance& sd) {
+  for (int side = 0; side < 2; ++side) {
+    const Frame& F = side == 0 ? Fa : Fb;
+    const Frame& G = side == 0 ? Fb : Fa;
+    const Vec3& h = side == 0 ? ha : hb;
+    const Vec3& hg = side == 0 ? hb : ha;
+    const Vec3 l = F.R.transpose() * ((side == 0 ? sd.pA : sd.pB) - F.p);
+    int onFace = 0, freeAxis = -1;
+    for (int i = 0; i < 3; ++i)
+      if (std::abs(std::abs(l[i]) - h[i]) <= 1e-9) ++onFace;
+      else freeAxis = i;
+    if (onFace != 2) continue;  // a vertex or a face point: nothing to centre on this side
+    const auto at = [&](double s) {
+      Vec3 x = l;
+      x[freeAxis] = -h[freeAxis] + 2 * h[freeAxis] * s;
+      return Vec3(F * x);
+    };
+    const double tol = 1e-9 + 1e-12 * sd.d;
+    const auto close = [&](double s) { return pointBoxDistance(G, hg, at(s)) <= sd.d + tol; };
+    const double sStar = (l[freeAxis] + h[freeAxis]) / (2 * h[freeAxis]);
+    double lo = 0, hi = 1;
+    if (!close(0)) {  // the set {s : dist ≤ d} is an interval around sStar (convexity)
+      double a = 0, b = sStar;
+      for (int it = 0; it < 60; ++it) ((close(0.5 * (a + b))) ? b : a) = 0.5 * (a + b);
+      lo = b;
+    }
+    if (!close(1)) {
+      double a = sStar, b = 1;
+      for (int it = 0; it < 60; ++it) ((close(0.5 * (a + b))) ? a : b) = 0.5 * (a + b);
+      hi = a;
+    }
+    if (hi - lo <= 1e-9) continue;
+    const Vec3 x = at(0.5 * (lo + hi));
+    Vec3 y;
+    pointBoxDistance(G, hg, x, &y);
+    (side == 0 ? sd.pA : sd.pB) = x;
+    (side == 0 ? sd.pB : sd.pA) = y;
+    const Vec3 dir = sd.pB - sd.pA;
+    if (dir.norm() > 0) sd.normal = dir / dir.norm();
+    return;
+  }
+}
+
 }  // namespace
 
 struct CollisionWorld::Impl {
@@ -271,7 +327,8 @@ struct CollisionWorld::Impl {
     return sd;
   }
 
-  SignedDistance signedDistance(int a, int b, const std::vector<Frame>& T) const {
+  /// §S2.8 recipe; distanceTolerance > 0 replaces FCL's default GJK tolerance (1e-6).
+  SignedDistance signedDistance(int a, int b, const std::vector<Frame>& T, double distanceTolerance = 0) const {
     ++distanceQueries;
     const ShapeType ta = shapes[a].spec.type, tb = shapes[b].spec.type;
     if (tb == ShapeType::Halfspace) return halfspaceDistance(a, b, T);
@@ -307,7 +364,12 @@ struct CollisionWorld::Impl {
       // triangle distance of the two 12-triangle meshes (GJK is off by 0.16 m in fcl#508).
       if (boxes && penetration(sd)) return sd;
       fcl::DistanceRequestd req(true, false);
-      req.gjk_solver_type = (ta == ShapeType::Cylinder || tb == ShapeType::Cylinder) ? fcl::GST_LIBCCD : fcl::GST_INDEP;
+      if (distanceTolerance > 0) req.distance_tolerance = distanceTolerance;
+      // Cylinders: LIBCCD (§S2.8), except for gradient queries (distanceTolerance given), where
+      // LIBCCD's EPA/GJK noise (1e-3 against central differences for shoulder|gripper) would make
+      // the witness gradient disagree with the distance it belongs to; INDEP with 1e-10 agrees.
+      const bool cylinder = ta == ShapeType::Cylinder || tb == ShapeType::Cylinder;
+      req.gjk_solver_type = cylinder && !(distanceTolerance > 0) ? fcl::GST_LIBCCD : fcl::GST_INDEP;
       fcl::DistanceResultd res;
       const fcl::CollisionGeometryd* ga = boxes ? shapes[a].boxMesh.get() : shapes[a].geom.get();
       const fcl::CollisionGeometryd* gb = boxes ? shapes[b].boxMesh.get() : shapes[b].geom.get();
@@ -318,6 +380,7 @@ struct CollisionWorld::Impl {
         sd.pB = res.nearest_points[1];
         const Vec3 dir = sd.pB - sd.pA;
         sd.normal = dir.norm() > 0 ? Vec3(dir / dir.norm()) : Vec3::Zero();
+        if (boxes) centreBoxWitness(T[a], 0.5 * shapes[a].spec.size, T[b], 0.5 * shapes[b].spec.size, sd);
         return sd;
       }
       if (!boxes && penetration(sd)) return sd;
@@ -493,6 +556,12 @@ SignedDistance CollisionWorld::signedDistance(int a, int b, const VecX& q) const
 }
 SignedDistance CollisionWorld::signedDistance(int a, int b, const std::vector<Frame>& poses) const {
   return impl_->signedDistance(a, b, poses);
+}
+SignedDistance CollisionWorld::signedDistance(int a, int b, const std::vector<Frame>& poses, double distanceTolerance) const {
+  return impl_->signedDistance(a, b, poses, distanceTolerance);
+}
+double CollisionWorld::distanceLowerBound(int a, int b, const std::vector<Frame>& poses) const {
+  return impl_->lowerBound(a, b, poses);
 }
 
 Clearance CollisionWorld::clearance(const VecX& q) const {

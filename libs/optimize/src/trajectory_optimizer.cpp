@@ -11,6 +11,7 @@
 #include "trajkit/core/error.hpp"
 #include "trajkit/dynamics/rnea.hpp"
 #include "trajkit/optimize/collocation_functions.hpp"
+#include "clearance_block.hpp"
 
 namespace trajkit::optimize {
 
@@ -93,11 +94,11 @@ std::string num(double v, int precision = 6) {
 class CollocationNlp final : public SparseNlp {
  public:
   CollocationNlp(const CollocationProblem& p, const Transcription& tr, CollocationFunctions& fn, const TimeLayout& tl,
-                 std::vector<double> start, std::vector<FrameTarget> targets)
-      : p_(p), tr_(tr), fn_(fn), tl_(tl), start_(std::move(start)), targets_(std::move(targets)) {}
+                 std::vector<double> start, std::vector<FrameTarget> targets, ClearanceBlock& clearance)
+      : p_(p), tr_(tr), fn_(fn), tl_(tl), start_(std::move(start)), targets_(std::move(targets)), cb_(clearance) {}
 
   int numVariables() const override { return tr_.numVariables(); }
-  int numConstraints() const override { return tr_.numConstraints(); }
+  int numConstraints() const override { return tr_.numConstraints() + cb_.numRows(); }
 
   void bounds(double* xl, double* xu, double* gl, double* gu) const override {
     const int n = tr_.dof();
@@ -148,6 +149,7 @@ class CollocationNlp final : public SparseNlp {
     int row = tr_.timeRow();
     for (double t : tl_.timed_values) gl[row] = gu[row] = t, ++row;
     if (tl_.total_row) gl[row] = tl_.total_lo, gu[row] = tl_.total_hi;
+    cb_.bounds(gl, gu);  // clearance rows after the transcription's (spec/80 §S4.5)
   }
 
   void startingPoint(double* x) const override { std::copy(start_.begin(), start_.end(), x); }
@@ -162,15 +164,18 @@ class CollocationNlp final : public SparseNlp {
   }
   bool constraints(const double* x, bool, double* g) override {
     fn_.constraints(x, g);
+    cb_.constraints(x, g);
     return true;
   }
-  int jacobianNonzeros() const override { return tr_.jacobianNonzeros(); }
+  int jacobianNonzeros() const override { return tr_.jacobianNonzeros() + cb_.numNonzeros(); }
   void jacobianStructure(int* r, int* c) const override {
     std::copy(tr_.jacobianRows().begin(), tr_.jacobianRows().end(), r);
     std::copy(tr_.jacobianCols().begin(), tr_.jacobianCols().end(), c);
+    cb_.structure(r + tr_.jacobianNonzeros(), c + tr_.jacobianNonzeros());
   }
   bool jacobianValues(const double* x, bool, double* v) override {
     fn_.jacobian(x, v);
+    cb_.jacobian(x, v + tr_.jacobianNonzeros());
     return true;
   }
   // L-BFGS in the space of the nonlinear variables (§O2.10): q, qd, qdd, the free T_φ, and tau
@@ -193,6 +198,7 @@ class CollocationNlp final : public SparseNlp {
   const TimeLayout& tl_;
   std::vector<double> start_;
   std::vector<FrameTarget> targets_;
+  ClearanceBlock& cb_;
 };
 
 /// Times of every point for phase durations T_φ.
@@ -331,7 +337,8 @@ CollocationResult solveTrajectory(const CollocationProblem& p, const SolverOptio
     }
   }
 
-  CollocationNlp nlp(p, tr, fn, tl, z, targets);
+  ClearanceBlock clearance(p.clearance, tr, tr.numConstraints());
+  CollocationNlp nlp(p, tr, fn, tl, z, targets, clearance);
   SolverOptions o = options;
   o.hessian = Hessian::LimitedMemory;
   // hessian: auto with no time term would be the exact Hessian (§O2.10), which collocation
@@ -340,6 +347,7 @@ CollocationResult solveTrajectory(const CollocationProblem& p, const SolverOptio
   // optimal in 28–35 iterations [measured here].
   if (options.hessian == Hessian::Auto && p.objective.time == 0)
     o.limited_memory_max_history = std::max(o.limited_memory_max_history, 30);
+  if (clearance.numRows() > 0) o.hessian = Hessian::LimitedMemory;  // no second derivatives of d (§S4.5)
   CollocationResult r;
   r.summary = solveNlp(nlp, o, progress);
   r.robot = p.robot;
@@ -348,8 +356,8 @@ CollocationResult solveTrajectory(const CollocationProblem& p, const SolverOptio
   r.guess_source = guess.source;
   r.guess_duration = guess.duration();
   r.guess_time_scale = guess.time_scale;
-  r.transcription = {tr.numIntervals(), tr.numPoints(), tr.numVariables(), tr.numConstraints(),
-                     tr.jacobianNonzeros(), 0, tr.structureHash()};
+  r.transcription = {tr.numIntervals(), tr.numPoints(), tr.numVariables(), nlp.numConstraints(),
+                     nlp.jacobianNonzeros(), 0, tr.structureHash()};
   const std::vector<double>& x = r.summary.solution.x;
   if (x.size() != static_cast<std::size_t>(tr.numVariables())) return r;  // Ipopt never ran
 
@@ -395,7 +403,8 @@ CollocationResult solveTrajectory(const CollocationProblem& p, const SolverOptio
   // Residuals and the largest violations at the returned point (§O5.4).
   std::vector<double> g(static_cast<std::size_t>(tr.numConstraints()));
   fn.constraints(x.data(), g.data());
-  std::vector<double> xl(x.size()), xu(x.size()), gl(g.size()), gu(g.size());
+  std::vector<double> xl(x.size()), xu(x.size()), gl(static_cast<std::size_t>(nlp.numConstraints())),
+      gu(gl.size());
   nlp.bounds(xl.data(), xu.data(), gl.data(), gu.data());
   LimitReport& L = r.limits;
   std::vector<Violation> all;

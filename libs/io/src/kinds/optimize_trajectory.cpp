@@ -12,6 +12,7 @@
 #include "common.hpp"
 #include "continuity_output.hpp"
 #include "kinds.hpp"
+#include "optimize_clearance.hpp"
 #include "plan_common.hpp"
 #include "trajkit/core/error.hpp"
 #include "trajkit/optimize/trajectory_optimizer.hpp"
@@ -109,6 +110,7 @@ struct Setup {
   bool write_trajectory = true, write_nodes = true, write_plot = true, write_ipopt_log = false;
   std::string reg_torque = "auto";
   std::vector<std::string> warnings;
+  std::optional<ClearanceSetup> clearance;  ///< `scene:` given: clearance rows (spec/80 §S4.5)
 };
 
 std::string schemeName(Scheme s) {
@@ -131,6 +133,7 @@ Setup parse(const Value& root, const ProblemContext& context) {
   s.robot = context.robot(root);
   const int n = s.robot.dof();
   CollocationProblem& p = s.problem;
+  s.clearance = readClearanceSetup(root, context, s.robot);
   KeyLocations keys;
 
   if (auto m = root.find("model")) {
@@ -373,6 +376,7 @@ Setup parse(const Value& root, const ProblemContext& context) {
     }
   }
 
+  if (s.clearance) s.clearance->options.checkDt = s.sample_dt;  // certified at the output rate (§S4.2)
   p.robot = &s.robot;
   try {
     guessFrameWaypoints(p);
@@ -576,7 +580,7 @@ ProblemKind optimizeTrajectoryKind() {
   kind.name = "optimize.trajectory";
   kind.summary = "minimum-time/energy/jerk trajectories by direct collocation over the dynamics (Ipopt)";
   kind.keys = {"robot", "model", "limits", "start", "goal", "vias", "time", "objective", "regularisation",
-               "transcription", "initial_guess", "solver", "output"};
+               "transcription", "initial_guess", "solver", "output", "geometry", "scene", "clearance"};
   kind.parse = [](const Value& root, const ProblemContext& context) -> Job {
     auto setup = std::make_shared<Setup>(parse(root, context));
     setup->problem.robot = &setup->robot;
@@ -595,13 +599,20 @@ ProblemKind optimizeTrajectoryKind() {
       SolverOptions solver = s.solver;
       const IpoptLogFile log(s.write_ipopt_log);
       solver.log_file = log.path();
-      const CollocationResult r = solveTrajectory(p, solver, guess, quiet ? nullptr : &progress);
+      std::unique_ptr<collision::CollisionWorld> world;
+      std::optional<collision::ClearanceOptimizeResult> clearance;
+      if (s.clearance) {  // the active-set loop with certification (spec/80 §S4.5)
+        world = makeClearanceWorld(s.robot, *s.clearance);
+        clearance = collision::optimizeWithClearance(*world, p, solver, guess, s.clearance->options, quiet ? nullptr : &progress);
+      }
+      const CollocationResult r = clearance ? clearance->result : solveTrajectory(p, solver, guess, quiet ? nullptr : &progress);
       if (s.write_ipopt_log) out.addText("ipopt.log", log.read());
       if (!succeeded(r.summary.status))
         throwNumerical(std::string(name(r.summary.status)) + ": " + r.summary.message);
       if (r.summary.status == Status::Acceptable && !quiet)
         std::fprintf(stderr, "trajkit: warning: %s\n", r.summary.message.c_str());
       writeResult(s, p, r, out, quiet);
+      if (clearance) writeClearanceResult(*world, *s.clearance, *clearance, s.sample_dt, out);
     };
   };
   return kind;

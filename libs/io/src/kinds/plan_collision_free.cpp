@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "common.hpp"
+#include "collision_setup.hpp"
 #include "continuity_output.hpp"
 #include "kinds.hpp"
 #include "plan_common.hpp"
@@ -99,56 +100,13 @@ CollisionSetup readSetup(const Value& root, const ProblemContext& context) {
   s.robot = context.robot(root);
   const int n = s.robot.dof();
   if (auto l = root.find("limits")) readLimits(*l, s.robot);
-  if (auto g = root.find("geometry")) {
-    g->allowKeys({"links", "padding", "self_collision"});
-    if (auto links = g->find("links")) s.robot.geometry = parseRobotGeometry(*links, n, context.directory);
-    if (auto p = g->find("padding")) s.world.robotPadding = p->nonNegative();
-    if (auto sc = g->find("self_collision")) {
-      sc->allowKeys({"reference_q", "adjacent", "default", "always", "never", "disable", "enable"});
-      if (auto q = sc->find("reference_q")) s.acm.qRef = q->angles(n);
-      if (auto x = sc->find("adjacent")) s.acm.adjacent = x->boolean();
-      if (auto x = sc->find("default")) s.acm.defaultPose = x->boolean();
-      if (auto a = sc->find("always")) {
-        a->allowKeys({"samples", "fraction", "seed"});
-        if (auto x = a->find("samples")) s.acm.alwaysSamples = x->integer();
-        if (auto x = a->find("fraction")) {
-          s.acm.alwaysFraction = x->positive();
-          if (s.acm.alwaysFraction > 1) x->fail("expected a fraction in (0, 1]");
-        }
-        if (auto x = a->find("seed")) s.acm.seed = static_cast<std::uint64_t>(x->integer());
-      }
-      if (auto nv = sc->find("never")) {
-        nv->allowKeys({"samples"});
-        if (auto x = nv->find("samples")) s.acm.neverSamples = x->integer();
-      }
-      for (const char* key : {"disable", "enable"})
-        if (auto list = sc->find(key))
-          for (const Value& pair : list->list()) {
-            const std::vector<Value> two = pair.list();
-            if (two.size() != 2) pair.fail("expected a pair [name, name]");
-            (std::string(key) == "disable" ? s.acm.disable : s.acm.enable).emplace_back(two[0].string(), two[1].string());
-          }
-    }
-  }
+  readCollisionGeometry(root, context, s.robot, s.acm, s.world);
   if (s.robot.geometry.empty())
     root.at("robot", "").fail("robot '" + s.robot.name + "' has no collision geometry (give `geometry: {links: ...}` or use puma_book_cell)");
   for (int i = 0; i < n; ++i)
     if (!std::isfinite(s.robot.joints[i].limits.q_min) || !std::isfinite(s.robot.joints[i].limits.q_max))
       root.at("robot", "").fail("joint " + std::to_string(i + 1) + " has no finite position limits (give `limits: {q_min, q_max}`)");
-
-  const Value scene = root.at("scene", "the scene: {obstacles: [...]}");
-  scene.allowKeys({"obstacles"});
-  std::set<std::string> names;
-  for (const auto& link : s.robot.geometry.links)
-    for (const ShapeSpec& sh : link) names.insert(sh.name);
-  int k = 0;
-  for (const Value& o : scene.at("obstacles", "a list of obstacles").list()) {
-    const std::string fallback = o.has("type") ? o.at("type", "").string() + "_" + std::to_string(k) : "obstacle";
-    ShapeSpec sh = parseShape(o, context.directory, true, fallback);
-    if (!names.insert(sh.name).second) o.fail("shape name '" + sh.name + "' is used twice");
-    s.scene.obstacles.push_back({sh.name, sh});
-    ++k;
-  }
+  s.scene = readScene(root, context, s.robot);
 
   PlanRequest& r = s.request;
   r.start = readState(root, "start", s.robot);
@@ -306,12 +264,6 @@ CollisionSetup readSetup(const Value& root, const ProblemContext& context) {
     if (auto x = o->find("plots")) x->boolean();
   }
   return s;
-}
-
-nlohmann::json pairJson(const std::string& pair) {
-  const std::size_t bar = pair.find('|');
-  if (bar == std::string::npos) return nullptr;
-  return nlohmann::json::array({pair.substr(0, bar), pair.substr(bar + 1)});
 }
 
 nlohmann::json clearanceJson(const CollisionWorld& w, const Clearance& c) {
@@ -623,11 +575,7 @@ ProblemKind planCollisionFreeKind() {
   kind.parse = [](const Value& root, const ProblemContext& context) -> Job {
     CollisionSetup setup = readSetup(root, context);
     // Shapes, names and self-collision names are checked now, so `trajkit check` finds them.
-    try {
-      buildAcm(setup.robot, [&] { AcmOptions o = setup.acm; o.alwaysSamples = 0; o.neverSamples = 0; return o; }());
-    } catch (const Error& e) {
-      (root.has("geometry") ? root.at("geometry", "") : root.at("robot", "")).fail(e.message());
-    }
+    checkAcmNames(root, setup.robot, setup.acm);
     const bool quiet = context.quiet;
     return [setup, quiet](Output& out) { solve(setup, out, quiet); };
   };

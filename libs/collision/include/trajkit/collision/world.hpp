@@ -110,6 +110,10 @@ class CollisionWorld {
   /// Signed distance of two shapes at q by the §S2.8 recipe (unpadded).
   SignedDistance signedDistance(int a, int b, const VecX& q) const;
   SignedDistance signedDistance(int a, int b, const std::vector<Frame>& poses) const;
+  /// The same with FCL's GJK `distance_tolerance` (default 1e-6; 1e-10 for gradients, §S2.8).
+  SignedDistance signedDistance(int a, int b, const std::vector<Frame>& poses, double distanceTolerance) const;
+  /// A lower bound on d(a, b) from bounding spheres (and boxes); −∞ for unbounded shapes.
+  double distanceLowerBound(int a, int b, const std::vector<Frame>& poses) const;
   /// clr(q) over the enabled pairs (bounding-sphere pruning keeps the exact minimum).
   Clearance clearance(const VecX& q) const;
   /// Indices (into pairs()) of every checked pair in contact at q.

@@ -9,6 +9,7 @@
 #include "trajkit/core/types.hpp"
 #include "trajkit/dynamics/options.hpp"
 #include "trajkit/model/robot.hpp"
+#include "trajkit/optimize/clearance_provider.hpp"
 #include "trajkit/optimize/frame_target.hpp"
 #include "trajkit/optimize/limits.hpp"
 
@@ -81,6 +82,7 @@ struct CollocationProblem {
   Scheme scheme = Scheme::Trapezoidal;
   DynamicsForm form = DynamicsForm::Inverse;
   int intervals = 100;  ///< total N (≥ 2, ≥ 1 per phase)
+  ClearanceRows clearance;  ///< signed-distance rows d_p(q_k) − m ≥ 0 per point (spec/80 §S4.5); none by default
 
   int dof() const { return robot ? robot->dof() : 0; }
   int numPhases() const { return static_cast<int>(vias.size()) + 1; }

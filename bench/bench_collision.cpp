@@ -53,8 +53,10 @@ void BM_CollisionCheck(benchmark::State& st, const std::string& scene, Backend b
   st.counters["valid_fraction"] = static_cast<double>(free) / st.iterations();
 }
 
-void BM_Clearance(benchmark::State& st, const std::string& scene) {
-  const auto w = world(scene);
+/// clr(q) (§S2.8): the static obstacle tree with the pruning distance callback (broadphase) or
+/// the pairs sorted by their bounding-sphere lower bounds (pairwise); identical answers.
+void BM_Clearance(benchmark::State& st, const std::string& scene, Backend backend) {
+  const auto w = world(scene, backend);
   const std::vector<VecX> qs = randomConfigurations(1000);
   std::size_t k = 0;
   w->resetCounters();
@@ -124,8 +126,10 @@ BENCHMARK_CAPTURE(BM_CollisionCheck, shelf_broadphase, std::string("shelf"), Bac
 BENCHMARK_CAPTURE(BM_CollisionCheck, shelf_pairwise, std::string("shelf"), Backend::Pairwise);
 BENCHMARK_CAPTURE(BM_CollisionCheck, pillars_broadphase, std::string("pillars"), Backend::Broadphase);
 BENCHMARK_CAPTURE(BM_CollisionCheck, pillars_pairwise, std::string("pillars"), Backend::Pairwise);
-BENCHMARK_CAPTURE(BM_Clearance, shelf, std::string("shelf"));
-BENCHMARK_CAPTURE(BM_Clearance, pillars, std::string("pillars"));
+BENCHMARK_CAPTURE(BM_Clearance, shelf_broadphase, std::string("shelf"), Backend::Broadphase);
+BENCHMARK_CAPTURE(BM_Clearance, shelf_pairwise, std::string("shelf"), Backend::Pairwise);
+BENCHMARK_CAPTURE(BM_Clearance, pillars_broadphase, std::string("pillars"), Backend::Broadphase);
+BENCHMARK_CAPTURE(BM_Clearance, pillars_pairwise, std::string("pillars"), Backend::Pairwise);
 #define TRAJKIT_BENCH_PLAN(scene, planner, runs)                                                               \
   BENCHMARK_CAPTURE(BM_Plan, scene##_##planner, std::string(#scene), std::string(#planner))                   \
       ->Unit(benchmark::kMillisecond)                                                                        \

@@ -175,6 +175,36 @@ TEST(Backends, BroadphaseAndPairwiseAgreeG7) {
   }
 }
 
+TEST(Backends, TreeClearanceEqualsPairwiseClearance) {
+  // §S2.8: clr(q) by the static tree with the pruning distance callback gives the same minimum
+  // (d and d − margin, bitwise), pair and witness points as the pairwise lower-bound search.
+  for (const char* scene : {"shelf", "pillars", "narrow", "bottle"}) {
+    const Scene sc = referenceProblem(scene).scene;
+    const AllowedCollisionMatrix acm = buildAcm(pumaCell(), AcmOptions{});
+    WorldOptions po;
+    po.backend = Backend::Pairwise;
+    const CollisionWorld broad(pumaCell(), sc, acm, WorldOptions{}), pair(pumaCell(), sc, acm, po);
+    std::uint64_t state = 77;
+    int mismatches = 0, penetrating = 0;
+    const int N = 2000;
+    for (int k = 0; k < N; ++k) {
+      VecX q(6);
+      for (int i = 0; i < 6; ++i) {
+        const JointLimits& l = pumaCell().joints[i].limits;
+        q[i] = l.q_min + (l.q_max - l.q_min) * portableUniform(state);
+      }
+      const Clearance b = broad.clearance(q), p = pair.clearance(q);
+      const bool same = b.d == p.d && b.certified == p.certified && b.pair == p.pair && b.detail.pA == p.detail.pA &&
+                        b.detail.pB == p.detail.pB;
+      if (!same && mismatches++ < 3)
+        ADD_FAILURE() << scene << " q = " << q.transpose() << ": tree " << b.d << " " << b.pair << ", pairwise " << p.d << " " << p.pair;
+      penetrating += b.d < 0;
+    }
+    EXPECT_EQ(mismatches, 0) << scene;
+    EXPECT_GT(penetrating, 100) << scene;  // both signs are exercised
+  }
+}
+
 TEST(Benchmark, PlannerArenaLogGrammarAndSuccessB1B4) {
   const auto w = referenceWorld("pillars");
   const ReferenceProblem p = referenceProblem("pillars");

@@ -174,6 +174,9 @@ void centreBoxWitness(const Frame& Fa, const Vec3& ha, const Frame& Fb, const Ve
 
 }  // namespace
 
+/// The largest per-pair accuracy margin (§S2.8: pairs with a cylinder).
+constexpr double kMaxMargin = 2e-3;
+
 struct CollisionWorld::Impl {
   struct Entry {
     ShapeSpec spec;
@@ -203,6 +206,68 @@ struct CollisionWorld::Impl {
   std::vector<int> treeObstacles, pairwiseObstacles;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> envObjects, envPaddedObjects;
   std::unique_ptr<fcl::DynamicAABBTreeCollisionManagerd> env, envPadded;
+  std::vector<int> envPair;  ///< index into pairs of (robot shape s, obstacle o): [s·obstacles + o − robotShapes], −1 none
+
+  int environmentPair(int s, int o) const {
+    return envPair[static_cast<std::size_t>(s * (static_cast<int>(shapes.size()) - robotShapes) + o - robotShapes)];
+  }
+
+  /// The bound below which a pair must be evaluated: a pair with lb − 2e-3 above it cannot lower
+  /// the minimum. Once some pair penetrates, every pair that may touch (lb ≤ 2e-3) is evaluated:
+  /// FCL's penetration depths (EPA) need not respect the bounding-sphere bound, so pruning by
+  /// depth would make the deepest pair depend on the visiting order.
+  static double pruneLevel(const Clearance& c) { return std::max(c.certified, 0.0) + kMaxMargin; }
+
+  /// Takes pair k into the running clearance: the minimum of d − margin, ties to the lower pair
+  /// index, so that every visiting order gives the same answer.
+  void visitPair(int k, const std::vector<Frame>& T, Clearance& c) const {
+    const CheckedPair& p = pairs[static_cast<std::size_t>(k)];
+    if (lowerBound(p.a, p.b, T) > pruneLevel(c)) return;  // d − margin ≥ lb − 2e-3
+    const SignedDistance sd = signedDistance(p.a, p.b, T);
+    c.d = std::min(c.d, sd.d);
+    const double certified = sd.d - p.margin;
+    if (certified < c.certified || (certified == c.certified && k < c.pair)) {
+      c.certified = certified;
+      c.pair = k;
+      c.detail = sd;
+    }
+  }
+
+  /// clr(q) with the static obstacle tree (§S2.8): self pairs and the pairwise obstacles by
+  /// their lower bounds, then per moving shape a distance traversal of the tree whose callback
+  /// reports the running minimum (+ the largest margin) as FCL's pruning distance, so subtrees
+  /// whose AABBs are farther away are never visited.
+  Clearance treeClearance(const std::vector<Frame>& T) const {
+    Clearance c;
+    for (std::size_t k = static_cast<std::size_t>(selfPairOffset); k < pairs.size(); ++k) visitPair(static_cast<int>(k), T, c);
+    for (int s = 0; s < robotShapes; ++s)
+      if (shapes[s].link > 0)
+        for (int o : pairwiseObstacles)
+          if (const int k = environmentPair(s, o); k >= 0) visitPair(k, T, c);
+    if (treeObstacles.empty()) return c;
+    struct Data {
+      const Impl* w;
+      const std::vector<Frame>* T;
+      Clearance* c;
+    } data{this, &T, &c};
+    auto callback = [](fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* p, double& dist) {
+      Data& d = *static_cast<Data*>(p);
+      const int a = *static_cast<const int*>(o1->getUserData()), b = *static_cast<const int*>(o2->getUserData());
+      const int s = a < d.w->robotShapes ? a : b, o = a < d.w->robotShapes ? b : a;
+      if (const int k = d.w->environmentPair(s, o); k >= 0) d.w->visitPair(k, *d.T, *d.c);
+      dist = pruneLevel(*d.c);  // FCL skips subtrees whose AABB distance is not below it
+      return false;
+    };
+    QueryObjects& q = queryObjects();
+    for (int s = 0; s < robotShapes; ++s) {
+      if (shapes[s].link == 0) continue;  // link-0 pairs were settled at load (§S2.5)
+      fcl::CollisionObjectd& obj = *q.plain[s];
+      obj.setTransform(toFcl(T[s]));
+      obj.computeAABB();  // setTransform alone leaves the AABB stale (§S2.7)
+      env->distance(&obj, &data, callback);
+    }
+    return c;
+  }
 
   /// The moving shapes' FCL objects of the calling thread (OMPL may check from two threads).
   struct QueryObjects {
@@ -297,17 +362,18 @@ struct CollisionWorld::Impl {
     return out;
   }
 
-  /// A lower bound on the distance of shapes a and b: each lies in its bounding sphere about
-  /// its own origin (§S2.2), so d ≥ |c_a − c_b| − ρ_a − ρ_b; against a box, the exact distance
-  /// from the other's centre to the box minus the other's ρ is tighter (the shelf boards are
-  /// 0.9 m wide, ρ = 0.47 m, but only 0.02 m thick).
+  /// A lower bound on the signed distance of shapes a and b, penetration included: each lies in
+  /// its bounding sphere about its own origin (§S2.2), so d ≥ |c_a − c_b| − ρ_a − ρ_b (moving one
+  /// by that much separates the spheres); against a box, the signed distance from the other's
+  /// centre to the box minus the other's ρ is tighter (the shelf boards are 0.9 m wide, ρ = 0.47 m,
+  /// but only 0.02 m thick) — inside the box, leaving through the nearest face separates them.
   double lowerBound(int a, int b, const std::vector<Frame>& T) const {
     if (!std::isfinite(shapes[a].rho) || !std::isfinite(shapes[b].rho)) return -inf;
     double lb = (T[a].p - T[b].p).norm() - shapes[a].rho - shapes[b].rho;
     auto toBox = [&](int box, int other) {
       const Vec3 local = T[box].R.transpose() * (T[other].p - T[box].p);
-      const Vec3 excess = (local.cwiseAbs() - 0.5 * shapes[box].spec.size).cwiseMax(0.0);
-      return excess.norm() - shapes[other].rho;
+      const Vec3 e = local.cwiseAbs() - 0.5 * shapes[box].spec.size;
+      return e.cwiseMax(0.0).norm() + std::min(e.maxCoeff(), 0.0) - shapes[other].rho;
     };
     if (shapes[a].spec.type == ShapeType::Box) lb = std::max(lb, toBox(a, b));
     if (shapes[b].spec.type == ShapeType::Box) lb = std::max(lb, toBox(b, a));
@@ -493,6 +559,10 @@ CollisionWorld::CollisionWorld(const Robot& robot, Scene scene, AllowedCollision
   }
   w.r = collision::displacementBound(robot);
   w.buildBroadphase();
+  w.envPair.assign(static_cast<std::size_t>(w.robotShapes * (static_cast<int>(w.shapes.size()) - w.robotShapes)), -1);
+  for (int k = 0; k < w.selfPairOffset; ++k)
+    w.envPair[static_cast<std::size_t>(w.pairs[k].a * (static_cast<int>(w.shapes.size()) - w.robotShapes) + w.pairs[k].b -
+                                       w.robotShapes)] = k;
   w.stateChecks = 0;
   w.distanceQueries = 0;
 }
@@ -566,6 +636,7 @@ double CollisionWorld::distanceLowerBound(int a, int b, const std::vector<Frame>
 
 Clearance CollisionWorld::clearance(const VecX& q) const {
   const std::vector<Frame> T = impl_->poses(q);
+  if (impl_->options.backend == Backend::Broadphase) return impl_->treeClearance(T);
   const std::vector<CheckedPair>& pairs = impl_->pairs;
   // Visit pairs by their bounding-sphere lower bound; stop when it exceeds the minimum so far.
   std::vector<std::pair<double, int>> order;
@@ -574,14 +645,8 @@ Clearance CollisionWorld::clearance(const VecX& q) const {
   std::sort(order.begin(), order.end());
   Clearance c;
   for (const auto& [lb, k] : order) {
-    if (lb - 2e-3 > c.certified) break;  // 2e-3 = the largest margin: d − margin ≥ lb − 2e-3
-    const SignedDistance sd = impl_->signedDistance(pairs[k].a, pairs[k].b, T);
-    c.d = std::min(c.d, sd.d);
-    if (sd.d - pairs[k].margin < c.certified) {
-      c.certified = sd.d - pairs[k].margin;
-      c.pair = k;
-      c.detail = sd;
-    }
+    if (lb > Impl::pruneLevel(c)) break;  // sorted: the rest cannot lower the minimum either
+    impl_->visitPair(k, T, c);
   }
   return c;
 }

@@ -85,6 +85,43 @@ TEST(Certify, AcceptedSegmentsAreFreeWhenCheckedDenselyC1) {
   EXPECT_GE(accepted, 5);
 }
 
+TEST(Certify, PaddedDiscreteMotionsAreFreeC4) {
+  // §S3.4 padded-discrete rule, p = 0.01: states with D(Δq_step) ≤ 2p free of padded contact.
+  const Scene sc = referenceProblem("shelf").scene;
+  WorldOptions o;
+  o.robotPadding = 0.01;
+  const CollisionWorld padded(pumaCell(), sc, buildAcm(pumaCell(), AcmOptions{}), o);
+  const auto plain = referenceWorld("shelf");
+  std::uint64_t state = 23;
+  int accepted = 0, rejected = 0;
+  for (int k = 0; k < 200 && accepted < 40; ++k) {
+    VecX q0(6), q1(6);
+    for (int i = 0; i < 6; ++i) {
+      const JointLimits& l = pumaCell().joints[i].limits;
+      q0[i] = l.q_min + (l.q_max - l.q_min) * portableUniform(state);
+      q1[i] = std::clamp(q0[i] + 0.6 * (portableUniform(state) - 0.5), l.q_min, l.q_max);
+    }
+    const PaddedMotion m = checkPaddedMotion(padded, q0, q1);
+    EXPECT_EQ(m.checks, m.ok ? static_cast<int>(std::ceil(padded.displacement(q1 - q0) / 0.02)) + 1 : m.checks);
+    if (!m.ok) {
+      ++rejected;
+      continue;
+    }
+    ++accepted;
+    EXPECT_TRUE(validAtResolution(*plain, {q0, q1}, 1e-3)) << q0.transpose() << " -> " << q1.transpose();
+  }
+  EXPECT_GE(accepted, 20);
+  EXPECT_GE(rejected, 20);
+  EXPECT_THROW(checkPaddedMotion(*plain, readyPose(), readyPose()), Error);  // no padding
+  // Planning with it (§S3.3 motion_check: padded): solved, and the final path certified.
+  PlanRequest req = shelfRequest();
+  req.motionCheck = MotionCheck::Padded;
+  const PlanResult r = planCollisionFree(padded, req);
+  ASSERT_EQ(r.status, PlanStatus::Solved) << r.message;
+  EXPECT_TRUE(r.certificate.ok);
+  EXPECT_TRUE(validAtResolution(*plain, r.path, 1e-3));
+}
+
 TEST(Plan, ShelfIsSolvedCertifiedWithExactEndpointsP1P2P5P11) {
   const auto w = referenceWorld("shelf");
   const PlanRequest req = shelfRequest();

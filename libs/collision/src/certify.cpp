@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "trajkit/core/error.hpp"
+
 namespace trajkit::collision {
 
 ClearanceFunction clearanceFunction(const CollisionWorld& world) {
@@ -73,6 +75,21 @@ PathCertificate certifyPath(const CollisionWorld& world, const std::vector<VecX>
   }
   p.ok = p.failedSegment < 0;
   return p;
+}
+
+PaddedMotion checkPaddedMotion(const CollisionWorld& world, const VecX& q0, const VecX& q1) {
+  const double p = world.options().robotPadding;
+  if (!(p > 0)) throwBadInput("motion_check: padded needs a robot padding > 0 (geometry.padding)");
+  const int m = std::max(1, static_cast<int>(std::ceil(world.displacement(q1 - q0) / (2 * p))));
+  PaddedMotion r;
+  for (int j = 0; j <= m; ++j) {
+    const double t = static_cast<double>(j) / m;
+    ++r.checks;
+    if (world.inCollision(q0 + t * (q1 - q0), true)) return r;
+    r.lastValid = t;
+  }
+  r.ok = true;
+  return r;
 }
 
 double chordMargin(const VecX& r, const VecX& qddMax, double dt) { return r.dot(qddMax) * dt * dt / 8; }

@@ -105,6 +105,35 @@ class CertifiedMotionValidator final : public ob::MotionValidator {
   mutable std::mutex mutex_;
 };
 
+/// §S3.4 padded-discrete rule: steps with D ≤ 2p, every state (s1 too) free of padded contact.
+class PaddedMotionValidator final : public ob::MotionValidator {
+ public:
+  PaddedMotionValidator(const ob::SpaceInformationPtr& si, const CollisionWorld& w)
+      : ob::MotionValidator(si), world_(w), n_(w.robot().dof()) {}
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    const bool ok = si_->satisfiesBounds(s2) && checkPaddedMotion(world_, toVec(s1, n_), toVec(s2, n_)).ok;
+    std::lock_guard<std::mutex> lock(mutex_);
+    (ok ? valid_ : invalid_)++;
+    return ok;
+  }
+  bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& lastValid) const override {
+    const PaddedMotion m = checkPaddedMotion(world_, toVec(s1, n_), toVec(s2, n_));
+    const bool ok = m.ok && si_->satisfiesBounds(s2);
+    if (!ok) {
+      lastValid.second = m.ok ? 0.0 : m.lastValid;
+      if (lastValid.first) si_->getStateSpace()->interpolate(s1, s2, lastValid.second, lastValid.first);
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    (ok ? valid_ : invalid_)++;
+    return ok;
+  }
+
+ private:
+  const CollisionWorld& world_;
+  int n_;
+  mutable std::mutex mutex_;
+};
+
 /// KPIECE1's projection (§S3.5): the world position of the wrist centre (origin of K_{n−2}).
 class WristCentreProjection final : public ob::ProjectionEvaluator {
  public:
@@ -177,7 +206,7 @@ struct Setup {
   ob::SpaceInformationPtr si;
 };
 
-Setup makeSetup(const CollisionWorld& world, const PlanRequest& req, bool certified) {
+Setup makeSetup(const CollisionWorld& world, const PlanRequest& req, bool certified, bool padded = false) {
   const Robot& robot = world.robot();
   const int n = robot.dof();
   Setup s;
@@ -197,6 +226,7 @@ Setup makeSetup(const CollisionWorld& world, const PlanRequest& req, bool certif
   // §S3.3: the resolution is absolute (rad); OMPL's fraction is relative to the extent.
   s.si->setStateValidityCheckingResolution(std::min(0.5, req.resolution / s.space->getMaximumExtent()));
   if (certified) s.si->setMotionValidator(std::make_shared<CertifiedMotionValidator>(s.si, world, req.certify));
+  else if (padded) s.si->setMotionValidator(std::make_shared<PaddedMotionValidator>(s.si, world));
   s.si->setup();
   return s;
 }
@@ -442,7 +472,7 @@ PlanResult planCollisionFree(const CollisionWorld& world, const PlanRequest& req
 
   // ---- OMPL (§S3.5, §S3.6, §S3.9): seed first, then every object afresh
   ompl::RNG::setSeed(req.seed);
-  Setup s = makeSetup(world, req, req.motionCheck == MotionCheck::Certified);
+  Setup s = makeSetup(world, req, req.motionCheck == MotionCheck::Certified, req.motionCheck == MotionCheck::Padded);
   res.maxExtent = s.space->getMaximumExtent();
   res.validSegmentFraction = s.si->getStateValidityCheckingResolution();
   auto pdef = std::make_shared<ob::ProblemDefinition>(s.si);

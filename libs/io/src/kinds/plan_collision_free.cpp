@@ -174,7 +174,12 @@ CollisionSetup readSetup(const Value& root, const ProblemContext& context) {
     if (auto x = p->find("collision_backend"))
       s.world.backend = x->choice({"broadphase", "pairwise"}) == "pairwise" ? Backend::Pairwise : Backend::Broadphase;
     if (auto x = p->find("motion_check"))
-      r.motionCheck = x->choice({"discrete", "certified"}) == "certified" ? MotionCheck::Certified : MotionCheck::Discrete;
+    {
+      const std::string m = x->choice({"discrete", "certified", "padded"});
+      r.motionCheck = m == "certified" ? MotionCheck::Certified : m == "padded" ? MotionCheck::Padded : MotionCheck::Discrete;
+      if (r.motionCheck == MotionCheck::Padded && !(s.world.robotPadding > 0))
+        x->fail("motion_check: padded needs geometry.padding > 0 (the padded-discrete rule of spec/80 §S3.4)");
+    }
   }
   if (auto pp = root.find("postprocess")) {
     pp->allowKeys({"repair", "simplify", "certify", "trajectory"});
@@ -321,7 +326,9 @@ void solve(const CollisionSetup& s, Output& out, bool quiet) {
                   {"ompl_status_code", p.omplStatusCode < 0 ? nlohmann::json(nullptr) : nlohmann::json(p.omplStatusCode)},
                   {"terminated_by", p.terminatedBy.empty() ? nlohmann::json(nullptr) : nlohmann::json(p.terminatedBy)},
                   {"seed", q.seed}, {"reproducible", p.reproducible}, {"graph_states", p.graphStates},
-                  {"motion_check", q.motionCheck == MotionCheck::Certified ? "certified" : "discrete"}};
+                  {"motion_check", q.motionCheck == MotionCheck::Certified ? "certified"
+                                   : q.motionCheck == MotionCheck::Padded  ? "padded"
+                                                                           : "discrete"}};
   nlohmann::json statics = nlohmann::json::array();
   for (const StaticPair& sp : world.staticPairsIgnored()) statics.push_back({{"pair", sp.a + "|" + sp.b}, {"depth", sp.depth}});
   r["collision"] = {{"backend", toString(s.world.backend)}, {"resolution_rad", q.resolution},

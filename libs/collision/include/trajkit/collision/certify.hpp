@@ -55,6 +55,16 @@ PathCertificate certifyTrajectory(const ClearanceFunction& clearance, const VecX
 /// The chord margin Σ r_i·Δt²·q̈_i,max/8 (§S4.2; 5.80e-5 m for the PUMA at 0.005 s).
 double chordMargin(const VecX& r, const VecX& qddMax, double checkDt);
 
+/// §S3.4's padded-discrete rule: with every robot shape padded by p = world.options().robotPadding
+/// (> 0, else BadInput), the states q(j/m), j = 0..m, m = ⌈D(Δq)/(2p)⌉, free of padded contact
+/// make the unpadded segment free (every point lies within D/(2m) ≤ p of a checked state's).
+struct PaddedMotion {
+  bool ok = false;
+  double lastValid = 0;  ///< the largest checked t up to which every checked state is free
+  int checks = 0;
+};
+PaddedMotion checkPaddedMotion(const CollisionWorld& world, const VecX& q0, const VecX& q1);
+
 /// The world's clearance as a functor (certified value d − margin, pair name).
 ClearanceFunction clearanceFunction(const CollisionWorld& world);
 

@@ -18,7 +18,9 @@ namespace trajkit::collision {
 enum class PlanStatus { Solved, NoSolution, InvalidStart, InvalidGoal, IkFailed, ValidationFailed, Error };
 const char* toString(PlanStatus status);
 
-enum class MotionCheck { Discrete, Certified };
+/// How OMPL checks motions while planning (§S3.3): at the resolution (OMPL's discrete
+/// validator), by conservative advancement, or by the padded-discrete rule (§S3.4).
+enum class MotionCheck { Discrete, Certified, Padded };
 enum class IkBranchRule { Nearest, Any, Indicators };
 
 struct GoalSpec {

@@ -75,63 +75,65 @@ class FclValidityChecker final : public ob::StateValidityChecker {
   int n_;
 };
 
-/// §S3.3: both checkMotion overloads by conservative advancement (§S3.4); it checks s1 too.
-class CertifiedMotionValidator final : public ob::MotionValidator {
+/// Both checkMotion overloads (§S3.3) from one segment test that returns whether the segment
+/// is free and, if not, the largest t up to which it is; counts valid/invalid motions.
+class SegmentMotionValidator : public ob::MotionValidator {
  public:
-  CertifiedMotionValidator(const ob::SpaceInformationPtr& si, const CollisionWorld& w, const CertifyOptions& o)
-      : ob::MotionValidator(si), world_(w), options_(o), n_(w.robot().dof()) {}
+  SegmentMotionValidator(const ob::SpaceInformationPtr& si, const CollisionWorld& w)
+      : ob::MotionValidator(si), world_(w), n_(w.robot().dof()) {}
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
-    const bool ok = si_->satisfiesBounds(s2) && certifySegment(world_, toVec(s1, n_), toVec(s2, n_), 0, options_).ok;
-    std::lock_guard<std::mutex> lock(mutex_);
-    (ok ? valid_ : invalid_)++;
+    const bool ok = si_->satisfiesBounds(s2) && check(toVec(s1, n_), toVec(s2, n_)).first;
+    count(ok);
     return ok;
   }
   bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& lastValid) const override {
-    const SegmentCertificate c = certifySegment(world_, toVec(s1, n_), toVec(s2, n_), 0, options_);
-    const bool ok = c.ok && si_->satisfiesBounds(s2);
+    const auto [free, t] = check(toVec(s1, n_), toVec(s2, n_));
+    const bool ok = free && si_->satisfiesBounds(s2);
     if (!ok) {
-      lastValid.second = c.ok ? 0.0 : std::max(0.0, c.failT - 1e-9);  // the states before failT are free
+      lastValid.second = free ? 0.0 : t;
       if (lastValid.first) si_->getStateSpace()->interpolate(s1, s2, lastValid.second, lastValid.first);
     }
-    std::lock_guard<std::mutex> lock(mutex_);
-    (ok ? valid_ : invalid_)++;
+    count(ok);
     return ok;
   }
 
- private:
+ protected:
+  virtual std::pair<bool, double> check(const VecX& q0, const VecX& q1) const = 0;
   const CollisionWorld& world_;
-  CertifyOptions options_;
+
+ private:
+  void count(bool ok) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    (ok ? valid_ : invalid_)++;
+  }
   int n_;
   mutable std::mutex mutex_;
 };
 
-/// §S3.4 padded-discrete rule: steps with D ≤ 2p, every state (s1 too) free of padded contact.
-class PaddedMotionValidator final : public ob::MotionValidator {
+/// §S3.3: conservative advancement (§S3.4); it checks s1 too.
+class CertifiedMotionValidator final : public SegmentMotionValidator {
  public:
-  PaddedMotionValidator(const ob::SpaceInformationPtr& si, const CollisionWorld& w)
-      : ob::MotionValidator(si), world_(w), n_(w.robot().dof()) {}
-  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
-    const bool ok = si_->satisfiesBounds(s2) && checkPaddedMotion(world_, toVec(s1, n_), toVec(s2, n_)).ok;
-    std::lock_guard<std::mutex> lock(mutex_);
-    (ok ? valid_ : invalid_)++;
-    return ok;
-  }
-  bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& lastValid) const override {
-    const PaddedMotion m = checkPaddedMotion(world_, toVec(s1, n_), toVec(s2, n_));
-    const bool ok = m.ok && si_->satisfiesBounds(s2);
-    if (!ok) {
-      lastValid.second = m.ok ? 0.0 : m.lastValid;
-      if (lastValid.first) si_->getStateSpace()->interpolate(s1, s2, lastValid.second, lastValid.first);
-    }
-    std::lock_guard<std::mutex> lock(mutex_);
-    (ok ? valid_ : invalid_)++;
-    return ok;
-  }
+  CertifiedMotionValidator(const ob::SpaceInformationPtr& si, const CollisionWorld& w, const CertifyOptions& o)
+      : SegmentMotionValidator(si, w), options_(o) {}
 
  private:
-  const CollisionWorld& world_;
-  int n_;
-  mutable std::mutex mutex_;
+  std::pair<bool, double> check(const VecX& q0, const VecX& q1) const override {
+    const SegmentCertificate c = certifySegment(world_, q0, q1, 0, options_);
+    return {c.ok, std::max(0.0, c.failT - 1e-9)};  // the states before failT are free
+  }
+  CertifyOptions options_;
+};
+
+/// §S3.4 padded-discrete rule: steps with D ≤ 2p, every state (s1 too) free of padded contact.
+class PaddedMotionValidator final : public SegmentMotionValidator {
+ public:
+  using SegmentMotionValidator::SegmentMotionValidator;
+
+ private:
+  std::pair<bool, double> check(const VecX& q0, const VecX& q1) const override {
+    const PaddedMotion m = checkPaddedMotion(world_, q0, q1);
+    return {m.ok, m.lastValid};
+  }
 };
 
 /// KPIECE1's projection (§S3.5): the world position of the wrist centre (origin of K_{n−2}).

@@ -122,6 +122,22 @@ TEST(Certify, PaddedDiscreteMotionsAreFreeC4) {
   EXPECT_TRUE(validAtResolution(*plain, r.path, 1e-3));
 }
 
+TEST(Plan, PrmStarChecksFromTwoThreadsP14) {
+  // §S10 P14: PRM* for 2 s on scene A. PRM* samples goal states in a second thread
+  // (checkForSolution), so the validity checker and the world's queries run concurrently; under
+  // ThreadSanitizer (build only this binary with -fsanitize=thread) this test is the race check.
+  const auto w = referenceWorld("shelf");
+  PlanRequest req = shelfRequest();
+  req.planner = "PRMstar";
+  req.optimize = true;
+  req.timeLimit = 2;
+  const PlanResult r = planCollisionFree(*w, req);
+  ASSERT_EQ(r.status, PlanStatus::Solved) << r.message;
+  EXPECT_FALSE(r.reproducible);
+  EXPECT_TRUE(r.certificate.ok);
+  EXPECT_GT(w->counters().state_checks, 1000);
+}
+
 TEST(Plan, ShelfIsSolvedCertifiedWithExactEndpointsP1P2P5P11) {
   const auto w = referenceWorld("shelf");
   const PlanRequest req = shelfRequest();

@@ -301,3 +301,47 @@ TEST(Trajectory, BlendedShelfTrajectoryIsCertifiedT1T4) {
 
 }  // namespace
 }  // namespace trajkit::test
+
+namespace trajkit::test {
+namespace {
+
+TEST(Plan, ContinuousJointIsUnwrappedP12) {
+  // §S10 P12: a planar 2-link arm, joint 1 continuous (SO(2), §S3.1), no obstacles; from
+  // q1 = −3.0 to q1 = 3.0 the short way crosses ±π: the path runs monotonically from −3.0 to
+  // 3.0 − 2π = −3.283185, total |Δq1| = 2π − 6 = 0.283185.
+  Robot r;
+  r.name = "planar_continuous";
+  r.joints.resize(2);
+  r.links.resize(2);
+  r.actuators.resize(2);
+  r.joints[0].a = 0.5, r.joints[1].a = 0.4;
+  r.joints[0].limits.continuous = true;
+  r.joints[0].limits.qd_max = r.joints[1].limits.qd_max = 1;
+  r.joints[0].limits.qdd_max = r.joints[1].limits.qdd_max = 1;
+  r.joints[1].limits.q_min = -2, r.joints[1].limits.q_max = 2;
+  r.geometry.links = {{}, {ShapeSpec::capsule(0.03, Vec3(-0.5, 0, 0), Vec3(0, 0, 0))},
+                      {ShapeSpec::capsule(0.03, Vec3(-0.4, 0, 0), Vec3(0, 0, 0))}};
+  r.geometry.links[1][0].name = "link1";
+  r.geometry.links[2][0].name = "link2";
+  const CollisionWorld w(r, Scene{}, AllowedCollisionMatrix{});  // the two links touch at the elbow: no self pair
+  PlanRequest req;
+  req.start = (VecX(2) << -3.0, 0.0).finished();
+  req.goal.q = (VecX(2) << 3.0, 0.0).finished();
+  req.seed = 42;
+  const PlanResult p = planCollisionFree(w, req);
+  ASSERT_EQ(p.status, PlanStatus::Solved) << p.message;
+  ASSERT_GE(p.path.size(), 2u);
+  EXPECT_EQ(p.path.front(), req.start);
+  EXPECT_NEAR(p.path.back()[0], 3.0 - 2 * M_PI, 1e-12);
+  EXPECT_NEAR(p.path.back()[1], 0.0, 1e-12);
+  double variation = 0;
+  for (std::size_t k = 0; k + 1 < p.path.size(); ++k) {
+    EXPECT_LE(p.path[k + 1][0], p.path[k][0] + 1e-12) << "not monotone at " << k;
+    variation += std::abs(p.path[k + 1][0] - p.path[k][0]);
+  }
+  EXPECT_NEAR(variation, 2 * M_PI - 6, 1e-9);  // 0.283185
+  EXPECT_TRUE(p.certificate.ok);
+}
+
+}  // namespace
+}  // namespace trajkit::test

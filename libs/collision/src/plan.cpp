@@ -13,6 +13,7 @@
 #include <ompl/base/objectives/MaximizeMinClearanceObjective.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SO2StateSpace.h>
 #include <ompl/base/terminationconditions/IterationTerminationCondition.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/PathSimplifier.h>
@@ -49,15 +50,40 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-VecX toVec(const ob::State* s, int n) {
-  const auto* r = s->as<ob::RealVectorStateSpace::StateType>();
+/// q of an OMPL state: the RealVector values, or (a chain with continuous joints, §S3.1) the
+/// compound state's reals in joint order, SO(2) coordinates wrapped to [−π, π).
+VecX toVec(const ob::StateSpace* space, const ob::State* s, int n) {
   VecX q(n);
-  for (int i = 0; i < n; ++i) q[i] = r->values[i];
+  if (space->getType() == ob::STATE_SPACE_REAL_VECTOR) {
+    const auto* r = s->as<ob::RealVectorStateSpace::StateType>();
+    for (int i = 0; i < n; ++i) q[i] = r->values[i];
+    return q;
+  }
+  std::vector<double> v;
+  space->copyToReals(v, s);
+  for (int i = 0; i < n; ++i) q[i] = v[static_cast<std::size_t>(i)];
   return q;
 }
-void fromVec(const VecX& q, ob::State* s) {
-  auto* r = s->as<ob::RealVectorStateSpace::StateType>();
-  for (int i = 0; i < q.size(); ++i) r->values[i] = q[i];
+/// The inverse; SO(2) coordinates are wrapped (toOmpl of §S3.1).
+void fromVec(const ob::StateSpace* space, const VecX& q, ob::State* s) {
+  if (space->getType() == ob::STATE_SPACE_REAL_VECTOR) {
+    auto* r = s->as<ob::RealVectorStateSpace::StateType>();
+    for (int i = 0; i < q.size(); ++i) r->values[i] = q[i];
+    return;
+  }
+  space->copyFromReals(s, std::vector<double>(q.data(), q.data() + q.size()));
+  space->enforceBounds(s);
+}
+
+/// fromOmpl of §S3.1: the continuous joints' coordinates unwrapped along the path, each state
+/// the wrapped value plus the multiple of 2π nearest to the previous state's, so that blends
+/// and TOPP move the short way OMPL checked (the same multiple gives bitwise the same value).
+void unwrapContinuous(const Robot& robot, std::vector<VecX>& path) {
+  for (int i = 0; i < robot.dof(); ++i) {
+    if (!robot.joints[static_cast<std::size_t>(i)].limits.continuous) continue;
+    for (std::size_t k = 1; k < path.size(); ++k)
+      path[k][i] += 2 * M_PI * std::round((path[k - 1][i] - path[k][i]) / (2 * M_PI));
+  }
 }
 
 /// §S3.2: bounds and the (padded) collision check; clearance() overridden (unpadded).
@@ -66,9 +92,9 @@ class FclValidityChecker final : public ob::StateValidityChecker {
   FclValidityChecker(const ob::SpaceInformationPtr& si, const CollisionWorld& w)
       : ob::StateValidityChecker(si), world_(w), n_(w.robot().dof()) {}
   bool isValid(const ob::State* s) const override {
-    return si_->satisfiesBounds(s) && !world_.inCollision(toVec(s, n_), world_.options().robotPadding > 0);
+    return si_->satisfiesBounds(s) && !world_.inCollision(toVec(si_->getStateSpace().get(), s, n_), world_.options().robotPadding > 0);
   }
-  double clearance(const ob::State* s) const override { return world_.clearance(toVec(s, n_)).d; }
+  double clearance(const ob::State* s) const override { return world_.clearance(toVec(si_->getStateSpace().get(), s, n_)).d; }
 
  private:
   const CollisionWorld& world_;
@@ -82,12 +108,14 @@ class SegmentMotionValidator : public ob::MotionValidator {
   SegmentMotionValidator(const ob::SpaceInformationPtr& si, const CollisionWorld& w)
       : ob::MotionValidator(si), world_(w), n_(w.robot().dof()) {}
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
-    const bool ok = si_->satisfiesBounds(s2) && check(toVec(s1, n_), toVec(s2, n_)).first;
+    const ob::StateSpace* sp = si_->getStateSpace().get();
+    const bool ok = si_->satisfiesBounds(s2) && check(toVec(sp, s1, n_), unwrappedNext(sp, s1, s2)).first;
     count(ok);
     return ok;
   }
   bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& lastValid) const override {
-    const auto [free, t] = check(toVec(s1, n_), toVec(s2, n_));
+    const ob::StateSpace* sp = si_->getStateSpace().get();
+    const auto [free, t] = check(toVec(sp, s1, n_), unwrappedNext(sp, s1, s2));
     const bool ok = free && si_->satisfiesBounds(s2);
     if (!ok) {
       lastValid.second = free ? 0.0 : t;
@@ -99,6 +127,12 @@ class SegmentMotionValidator : public ob::MotionValidator {
 
  protected:
   virtual std::pair<bool, double> check(const VecX& q0, const VecX& q1) const = 0;
+  /// q of s2 with its continuous joints within π of s1's: the segment OMPL interpolates.
+  VecX unwrappedNext(const ob::StateSpace* sp, const ob::State* s1, const ob::State* s2) const {
+    std::vector<VecX> two{toVec(sp, s1, n_), toVec(sp, s2, n_)};
+    unwrapContinuous(world_.robot(), two);
+    return two[1];
+  }
   const CollisionWorld& world_;
 
  private:
@@ -143,7 +177,7 @@ class WristCentreProjection final : public ob::ProjectionEvaluator {
   unsigned int getDimension() const override { return 3; }
   void defaultCellSizes() override { cellSizes_.assign(3, 0.05); }
   void project(const ob::State* s, Eigen::Ref<Eigen::VectorXd> out) const override {
-    const std::vector<Frame> f = linkFrames(robot_, toVec(s, robot_.dof()));
+    const std::vector<Frame> f = linkFrames(robot_, toVec(space_, s, robot_.dof()));
     out = robot_.base * f[std::max(1, robot_.dof() - 2)].p;
   }
 
@@ -204,7 +238,7 @@ ob::PlannerPtr makePlannerObject(const std::string& name, const ob::SpaceInforma
 }
 
 struct Setup {
-  std::shared_ptr<ob::RealVectorStateSpace> space;
+  ob::StateSpacePtr space;
   ob::SpaceInformationPtr si;
 };
 
@@ -212,16 +246,39 @@ Setup makeSetup(const CollisionWorld& world, const PlanRequest& req, bool certif
   const Robot& robot = world.robot();
   const int n = robot.dof();
   Setup s;
-  s.space = std::make_shared<ob::RealVectorStateSpace>(n);
-  ob::RealVectorBounds b(n);
+  bool anyContinuous = false;
   for (int i = 0; i < n; ++i) {
     const JointLimits& l = robot.joints[i].limits;
-    if (!std::isfinite(l.q_min) || !std::isfinite(l.q_max))
+    anyContinuous = anyContinuous || l.continuous;
+    if (!l.continuous && (!std::isfinite(l.q_min) || !std::isfinite(l.q_max)))
       throwBadInput("joint " + std::to_string(i + 1) + " has no finite position limits; collision-free planning needs them");
-    b.setLow(i, l.q_min);
-    b.setHigh(i, l.q_max);
   }
-  s.space->setBounds(b);
+  // §S3.1: a RealVector space of the limits; with continuous joints a compound space in joint
+  // order, SO(2) per continuous joint and consecutive limited joints grouped, weights 1.
+  const auto realGroup = [&](int from, int to) {
+    auto g = std::make_shared<ob::RealVectorStateSpace>(to - from);
+    ob::RealVectorBounds b(to - from);
+    for (int i = from; i < to; ++i) b.setLow(i - from, robot.joints[i].limits.q_min), b.setHigh(i - from, robot.joints[i].limits.q_max);
+    g->setBounds(b);
+    return g;
+  };
+  if (!anyContinuous) {
+    s.space = realGroup(0, n);
+  } else {
+    auto c = std::make_shared<ob::CompoundStateSpace>();
+    for (int i = 0; i < n;) {
+      if (robot.joints[i].limits.continuous) {
+        c->addSubspace(std::make_shared<ob::SO2StateSpace>(), 1.0);
+        ++i;
+        continue;
+      }
+      int j = i;
+      while (j < n && !robot.joints[j].limits.continuous) ++j;
+      c->addSubspace(realGroup(i, j), 1.0);
+      i = j;
+    }
+    s.space = c;
+  }
   s.space->registerDefaultProjection(std::make_shared<WristCentreProjection>(s.space, world.robot()));
   s.si = std::make_shared<ob::SpaceInformation>(s.space);
   s.si->setStateValidityChecker(std::make_shared<FclValidityChecker>(s.si, world));
@@ -233,9 +290,11 @@ Setup makeSetup(const CollisionWorld& world, const PlanRequest& req, bool certif
   return s;
 }
 
-std::vector<VecX> statesOf(const og::PathGeometric& p, int n) {
+std::vector<VecX> statesOf(const og::PathGeometric& p, const Robot& robot) {
   std::vector<VecX> out;
-  for (std::size_t k = 0; k < p.getStateCount(); ++k) out.push_back(toVec(p.getState(k), n));
+  const ob::StateSpace* space = p.getSpaceInformation()->getStateSpace().get();
+  for (std::size_t k = 0; k < p.getStateCount(); ++k) out.push_back(toVec(space, p.getState(k), robot.dof()));
+  unwrapContinuous(robot, out);
   return out;
 }
 
@@ -243,7 +302,7 @@ og::PathGeometric pathOn(const ob::SpaceInformationPtr& si, const std::vector<Ve
   og::PathGeometric p(si);
   ob::State* s = si->allocState();
   for (const VecX& q : states) {
-    fromVec(q, s);
+    fromVec(si->getStateSpace().get(), q, s);
     p.append(s);
   }
   si->freeState(s);
@@ -310,8 +369,8 @@ std::optional<std::vector<VecX>> repairSegment(const CollisionWorld& world, cons
   auto pdef = std::make_shared<ob::ProblemDefinition>(s.si);
   ob::State* st = s.si->allocState();
   ob::State* gl = s.si->allocState();
-  fromVec(a, st);
-  fromVec(b, gl);
+  fromVec(s.space.get(), a, st);
+  fromVec(s.space.get(), b, gl);
   pdef->setStartAndGoalStates(st, gl, 1e-9);
   s.si->freeState(st);
   s.si->freeState(gl);
@@ -321,7 +380,7 @@ std::optional<std::vector<VecX>> repairSegment(const CollisionWorld& world, cons
   const ob::PlannerStatus status = planner->solve(ob::plannerOrTerminationCondition(
       ob::timedPlannerTerminationCondition(0.25 * req.timeLimit), ob::exactSolnPlannerTerminationCondition(pdef)));
   if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) return std::nullopt;
-  return statesOf(*pdef->getSolutionPath()->as<og::PathGeometric>(), world.robot().dof());
+  return statesOf(*pdef->getSolutionPath()->as<og::PathGeometric>(), world.robot());
 }
 
 }  // namespace
@@ -480,18 +539,18 @@ PlanResult planCollisionFree(const CollisionWorld& world, const PlanRequest& req
   auto pdef = std::make_shared<ob::ProblemDefinition>(s.si);
   {
     ob::State* st = s.si->allocState();
-    fromVec(req.start, st);
+    fromVec(s.space.get(), req.start, st);
     pdef->addStartState(st);
     if (goals.size() == 1) {
       auto g = std::make_shared<ob::GoalState>(s.si);
-      fromVec(goals[0], st);
+      fromVec(s.space.get(), goals[0], st);
       g->setState(st);
       g->setThreshold(1e-9);
       pdef->setGoal(g);
     } else {
       auto g = std::make_shared<ob::GoalStates>(s.si);
       for (const VecX& q : goals) {
-        fromVec(q, st);
+        fromVec(s.space.get(), q, st);
         g->addState(st);
       }
       g->setThreshold(1e-9);
@@ -558,7 +617,7 @@ PlanResult planCollisionFree(const CollisionWorld& world, const PlanRequest& req
   if (!exact) {
     if (status == ob::PlannerStatus::APPROXIMATE_SOLUTION || status == ob::PlannerStatus::TIMEOUT) {
       if (pdef->hasSolution()) {
-        res.approximate = statesOf(*pdef->getSolutionPath()->as<og::PathGeometric>(), n);
+        res.approximate = statesOf(*pdef->getSolutionPath()->as<og::PathGeometric>(), world.robot());
         res.approximateDistance = pdef->getSolutionDifference();
       }
       std::ostringstream os;
@@ -568,7 +627,7 @@ PlanResult planCollisionFree(const CollisionWorld& world, const PlanRequest& req
     }
     return finish(PlanStatus::Error, std::string("OMPL returned ") + res.omplStatus);
   }
-  res.raw = statesOf(*pdef->getSolutionPath()->as<og::PathGeometric>(), n);
+  res.raw = statesOf(*pdef->getSolutionPath()->as<og::PathGeometric>(), world.robot());
   // The endpoint identity (§S3.8 step 4): the planners copy start and goal states.
   res.raw.front() = req.start;
   res.goal = res.raw.back();
@@ -613,7 +672,7 @@ PlanResult planCollisionFree(const CollisionWorld& world, const PlanRequest& req
     if (timeLeft()) ps.collapseCloseVertices(path, 0, 0);
     if (timeLeft()) ps.reduceVertices(path, 0, 0, 0.33);
     if (req.simplify.bsplineSteps > 0 && timeLeft()) ps.smoothBSpline(path, req.simplify.bsplineSteps, path.length() / 100.0);
-    std::vector<VecX> simplified = statesOf(path, n);
+    std::vector<VecX> simplified = statesOf(path, world.robot());
     if ((simplified.front() - req.start).norm() == 0 && (simplified.back() - res.goal).norm() == 0) {
       simplified.front() = req.start;
       simplified.back() = res.goal;
@@ -674,7 +733,7 @@ BenchmarkResult runBenchmark(const CollisionWorld& world, const PlanRequest& bas
     bool certified = false;
     double clearance = 0;
     if (pdef->hasExactSolution()) {
-      const std::vector<VecX> path = statesOf(*pdef->getSolutionPath()->as<og::PathGeometric>(), n);
+      const std::vector<VecX> path = statesOf(*pdef->getSolutionPath()->as<og::PathGeometric>(), world.robot());
       const PathCertificate c = certifyPath(world, path, base.certify);
       certified = c.ok;
       clearance = c.minClearance;

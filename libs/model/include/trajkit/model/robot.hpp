@@ -28,6 +28,7 @@ struct JointLimits {
   double qd_max = inf;               ///< |q̇| bound, rad/s or m/s
   double qdd_max = inf;              ///< |q̈| bound
   double tau_max = inf;              ///< |τ| bound on the link side, N·m or N
+  bool continuous = false;           ///< unlimited revolute joint: SO(2) in joint-space planning (spec/80 §S3.1)
 };
 
 /// One row of the DH table: T_{i−1,i} = Rot(z,θ)·Trans(z,d)·Trans(x,a)·Rot(x,α)   (1.120)

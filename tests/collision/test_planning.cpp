@@ -85,6 +85,59 @@ TEST(Certify, AcceptedSegmentsAreFreeWhenCheckedDenselyC1) {
   EXPECT_GE(accepted, 5);
 }
 
+TEST(Certify, PaddedDiscreteMotionsAreFreeC4) {
+  // §S3.4 padded-discrete rule, p = 0.01: states with D(Δq_step) ≤ 2p free of padded contact.
+  const Scene sc = referenceProblem("shelf").scene;
+  WorldOptions o;
+  o.robotPadding = 0.01;
+  const CollisionWorld padded(pumaCell(), sc, buildAcm(pumaCell(), AcmOptions{}), o);
+  const auto plain = referenceWorld("shelf");
+  std::uint64_t state = 23;
+  int accepted = 0, rejected = 0;
+  for (int k = 0; k < 200 && accepted < 40; ++k) {
+    VecX q0(6), q1(6);
+    for (int i = 0; i < 6; ++i) {
+      const JointLimits& l = pumaCell().joints[i].limits;
+      q0[i] = l.q_min + (l.q_max - l.q_min) * portableUniform(state);
+      q1[i] = std::clamp(q0[i] + 0.6 * (portableUniform(state) - 0.5), l.q_min, l.q_max);
+    }
+    const PaddedMotion m = checkPaddedMotion(padded, q0, q1);
+    EXPECT_EQ(m.checks, m.ok ? static_cast<int>(std::ceil(padded.displacement(q1 - q0) / 0.02)) + 1 : m.checks);
+    if (!m.ok) {
+      ++rejected;
+      continue;
+    }
+    ++accepted;
+    EXPECT_TRUE(validAtResolution(*plain, {q0, q1}, 1e-3)) << q0.transpose() << " -> " << q1.transpose();
+  }
+  EXPECT_GE(accepted, 20);
+  EXPECT_GE(rejected, 20);
+  EXPECT_THROW(checkPaddedMotion(*plain, readyPose(), readyPose()), Error);  // no padding
+  // Planning with it (§S3.3 motion_check: padded): solved, and the final path certified.
+  PlanRequest req = shelfRequest();
+  req.motionCheck = MotionCheck::Padded;
+  const PlanResult r = planCollisionFree(padded, req);
+  ASSERT_EQ(r.status, PlanStatus::Solved) << r.message;
+  EXPECT_TRUE(r.certificate.ok);
+  EXPECT_TRUE(validAtResolution(*plain, r.path, 1e-3));
+}
+
+TEST(Plan, PrmStarChecksFromTwoThreadsP14) {
+  // §S10 P14: PRM* for 2 s on scene A. PRM* samples goal states in a second thread
+  // (checkForSolution), so the validity checker and the world's queries run concurrently; under
+  // ThreadSanitizer (build only this binary with -fsanitize=thread) this test is the race check.
+  const auto w = referenceWorld("shelf");
+  PlanRequest req = shelfRequest();
+  req.planner = "PRMstar";
+  req.optimize = true;
+  req.timeLimit = 2;
+  const PlanResult r = planCollisionFree(*w, req);
+  ASSERT_EQ(r.status, PlanStatus::Solved) << r.message;
+  EXPECT_FALSE(r.reproducible);
+  EXPECT_TRUE(r.certificate.ok);
+  EXPECT_GT(w->counters().state_checks, 1000);
+}
+
 TEST(Plan, ShelfIsSolvedCertifiedWithExactEndpointsP1P2P5P11) {
   const auto w = referenceWorld("shelf");
   const PlanRequest req = shelfRequest();
@@ -244,6 +297,50 @@ TEST(Trajectory, BlendedShelfTrajectoryIsCertifiedT1T4) {
     EXPECT_LE((b.plan.max_acceleration - qdd).maxCoeff(), 1e-12);
     for (double s = 0; s <= b.duration; s += 1e-3) ASSERT_FALSE(w->inCollision(t.position(t0 + s))) << s;
   }
+}
+
+}  // namespace
+}  // namespace trajkit::test
+
+namespace trajkit::test {
+namespace {
+
+TEST(Plan, ContinuousJointIsUnwrappedP12) {
+  // §S10 P12: a planar 2-link arm, joint 1 continuous (SO(2), §S3.1), no obstacles; from
+  // q1 = −3.0 to q1 = 3.0 the short way crosses ±π: the path runs monotonically from −3.0 to
+  // 3.0 − 2π = −3.283185, total |Δq1| = 2π − 6 = 0.283185.
+  Robot r;
+  r.name = "planar_continuous";
+  r.joints.resize(2);
+  r.links.resize(2);
+  r.actuators.resize(2);
+  r.joints[0].a = 0.5, r.joints[1].a = 0.4;
+  r.joints[0].limits.continuous = true;
+  r.joints[0].limits.qd_max = r.joints[1].limits.qd_max = 1;
+  r.joints[0].limits.qdd_max = r.joints[1].limits.qdd_max = 1;
+  r.joints[1].limits.q_min = -2, r.joints[1].limits.q_max = 2;
+  r.geometry.links = {{}, {ShapeSpec::capsule(0.03, Vec3(-0.5, 0, 0), Vec3(0, 0, 0))},
+                      {ShapeSpec::capsule(0.03, Vec3(-0.4, 0, 0), Vec3(0, 0, 0))}};
+  r.geometry.links[1][0].name = "link1";
+  r.geometry.links[2][0].name = "link2";
+  const CollisionWorld w(r, Scene{}, AllowedCollisionMatrix{});  // the two links touch at the elbow: no self pair
+  PlanRequest req;
+  req.start = (VecX(2) << -3.0, 0.0).finished();
+  req.goal.q = (VecX(2) << 3.0, 0.0).finished();
+  req.seed = 42;
+  const PlanResult p = planCollisionFree(w, req);
+  ASSERT_EQ(p.status, PlanStatus::Solved) << p.message;
+  ASSERT_GE(p.path.size(), 2u);
+  EXPECT_EQ(p.path.front(), req.start);
+  EXPECT_NEAR(p.path.back()[0], 3.0 - 2 * M_PI, 1e-12);
+  EXPECT_NEAR(p.path.back()[1], 0.0, 1e-12);
+  double variation = 0;
+  for (std::size_t k = 0; k + 1 < p.path.size(); ++k) {
+    EXPECT_LE(p.path[k + 1][0], p.path[k][0] + 1e-12) << "not monotone at " << k;
+    variation += std::abs(p.path[k + 1][0] - p.path[k][0]);
+  }
+  EXPECT_NEAR(variation, 2 * M_PI - 6, 1e-9);  // 0.283185
+  EXPECT_TRUE(p.certificate.ok);
 }
 
 }  // namespace

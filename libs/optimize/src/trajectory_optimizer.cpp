@@ -12,6 +12,7 @@
 #include "trajkit/dynamics/rnea.hpp"
 #include "trajkit/optimize/collocation_functions.hpp"
 #include "trajkit/optimize/collocation_hessian.hpp"
+#include "clearance_block.hpp"
 
 namespace trajkit::optimize {
 
@@ -94,11 +95,13 @@ std::string num(double v, int precision = 6) {
 class CollocationNlp final : public SparseNlp {
  public:
   CollocationNlp(const CollocationProblem& p, const Transcription& tr, CollocationFunctions& fn, const TimeLayout& tl,
-                 std::vector<double> start, std::vector<FrameTarget> targets, CollocationHessian* hessian)
-      : p_(p), tr_(tr), fn_(fn), tl_(tl), start_(std::move(start)), targets_(std::move(targets)), hessian_(hessian) {}
+                 std::vector<double> start, std::vector<FrameTarget> targets, CollocationHessian* hessian,
+                 ClearanceBlock& clearance)
+      : p_(p), tr_(tr), fn_(fn), tl_(tl), start_(std::move(start)), targets_(std::move(targets)), hessian_(hessian),
+        cb_(clearance) {}
 
   int numVariables() const override { return tr_.numVariables(); }
-  int numConstraints() const override { return tr_.numConstraints(); }
+  int numConstraints() const override { return tr_.numConstraints() + cb_.numRows(); }
 
   void bounds(double* xl, double* xu, double* gl, double* gu) const override {
     const int n = tr_.dof();
@@ -149,6 +152,7 @@ class CollocationNlp final : public SparseNlp {
     int row = tr_.timeRow();
     for (double t : tl_.timed_values) gl[row] = gu[row] = t, ++row;
     if (tl_.total_row) gl[row] = tl_.total_lo, gu[row] = tl_.total_hi;
+    cb_.bounds(gl, gu);  // clearance rows after the transcription's (spec/80 §S4.5)
   }
 
   void startingPoint(double* x) const override { std::copy(start_.begin(), start_.end(), x); }
@@ -163,15 +167,18 @@ class CollocationNlp final : public SparseNlp {
   }
   bool constraints(const double* x, bool, double* g) override {
     fn_.constraints(x, g);
+    cb_.constraints(x, g);
     return true;
   }
-  int jacobianNonzeros() const override { return tr_.jacobianNonzeros(); }
+  int jacobianNonzeros() const override { return tr_.jacobianNonzeros() + cb_.numNonzeros(); }
   void jacobianStructure(int* r, int* c) const override {
     std::copy(tr_.jacobianRows().begin(), tr_.jacobianRows().end(), r);
     std::copy(tr_.jacobianCols().begin(), tr_.jacobianCols().end(), c);
+    cb_.structure(r + tr_.jacobianNonzeros(), c + tr_.jacobianNonzeros());
   }
   bool jacobianValues(const double* x, bool, double* v) override {
     fn_.jacobian(x, v);
+    cb_.jacobian(x, v + tr_.jacobianNonzeros());
     return true;
   }
   bool hasExactHessian() const override { return hessian_ != nullptr; }
@@ -205,6 +212,7 @@ class CollocationNlp final : public SparseNlp {
   std::vector<double> start_;
   std::vector<FrameTarget> targets_;
   CollocationHessian* hessian_;
+  ClearanceBlock& cb_;
 };
 
 /// Times of every point for phase durations T_φ.
@@ -340,13 +348,18 @@ CollocationResult solveTrajectory(const CollocationProblem& p, const SolverOptio
     }
   }
 
+  ClearanceBlock clearance(p.clearance, tr, tr.numConstraints());
   // §O2.10 rule: hessian auto = exact when the objective has no time term and the exact Hessian
-  // covers the transcription (ID form, joint-space goal and vias), else limited-memory.
-  const bool supported = CollocationHessian::supports(tr);
+  // covers the transcription (ID form, joint-space goal and vias), else limited-memory. Clearance
+  // rows have no second derivatives of d (spec/80 §S4.5): limited-memory whenever they exist.
+  if (options.hessian == Hessian::Exact && clearance.numRows() > 0)
+    throwBadInput("solver.hessian: the exact Hessian has no second derivatives of the clearance rows "
+                  "(spec/80 §S4.5); expected limited_memory or auto with clearance");
+  const bool supported = CollocationHessian::supports(tr) && clearance.numRows() == 0;
   const bool exact = options.hessian == Hessian::Exact || (options.hessian == Hessian::Auto && p.objective.time == 0 && supported);
   std::optional<CollocationHessian> hessian;
   if (exact) hessian.emplace(tr, *p.robot, p.dynamics, p.objective, scales);  // throws BadInput when unsupported
-  CollocationNlp nlp(p, tr, fn, tl, z, targets, hessian ? &*hessian : nullptr);
+  CollocationNlp nlp(p, tr, fn, tl, z, targets, hessian ? &*hessian : nullptr, clearance);
   SolverOptions o = options;
   o.hessian = exact ? Hessian::Exact : Hessian::LimitedMemory;
   // Without a time term but outside the exact Hessian's scope, a longer L-BFGS memory: with the
@@ -368,8 +381,8 @@ CollocationResult solveTrajectory(const CollocationProblem& p, const SolverOptio
   r.guess_source = guess.source;
   r.guess_duration = guess.duration();
   r.guess_time_scale = guess.time_scale;
-  r.transcription = {tr.numIntervals(), tr.numPoints(), tr.numVariables(), tr.numConstraints(),
-                     tr.jacobianNonzeros(), hessian ? hessian->nonzeros() : 0, tr.structureHash()};
+  r.transcription = {tr.numIntervals(), tr.numPoints(), tr.numVariables(), nlp.numConstraints(),
+                     nlp.jacobianNonzeros(), hessian ? hessian->nonzeros() : 0, tr.structureHash()};
   r.exact_hessian = exact;
   const std::vector<double>& x = r.summary.solution.x;
   if (x.size() != static_cast<std::size_t>(tr.numVariables())) return r;  // Ipopt never ran
@@ -416,7 +429,8 @@ CollocationResult solveTrajectory(const CollocationProblem& p, const SolverOptio
   // Residuals and the largest violations at the returned point (§O5.4).
   std::vector<double> g(static_cast<std::size_t>(tr.numConstraints()));
   fn.constraints(x.data(), g.data());
-  std::vector<double> xl(x.size()), xu(x.size()), gl(g.size()), gu(g.size());
+  std::vector<double> xl(x.size()), xu(x.size()), gl(static_cast<std::size_t>(nlp.numConstraints())),
+      gu(gl.size());
   nlp.bounds(xl.data(), xu.data(), gl.data(), gu.data());
   LimitReport& L = r.limits;
   std::vector<Violation> all;

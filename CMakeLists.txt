@@ -33,6 +33,14 @@ if(TRAJKIT_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# TRAJKIT_TSAN: ThreadSanitizer (spec/80 §S10 P14: OMPL's PRM* checks states from two threads),
+# a build directory of its own; .ci/tsan builds only what collision_tests needs and runs P14.
+option(TRAJKIT_TSAN "Build with ThreadSanitizer (.ci/tsan)" OFF)
+if(TRAJKIT_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(TrajkitDependencies)
 include(TrajkitHelpers)

@@ -266,10 +266,9 @@ void BM_ClosedLoop10s(benchmark::State& state) {
   o.integrator = Integrator::RK4;
   o.control_period = 1e-3;
   o.step = 1e-3;
-  if (type == "hybrid" || type == "stiffness" || type == "slotine_li_constrained") o.environment = table();
+  if (type == "hybrid" || type == "stiffness" || type == "slotine_li_constrained" || type == "opspace_constrained")
+    o.environment = table();
   if (frictionFree(type)) o.dynamics = noFriction();
-  }
-  if (type == "hybrid" || type == "opspace_constrained") o.environment = table();
   SimulationInput in;
   in.q0 = start();
   in.qd0 = VecX::Zero(6);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <vector>
 #include <nlohmann/json.hpp>
 
 #include "run_command.hpp"
@@ -14,6 +15,36 @@ namespace {
 nlohmann::json jsonOf(const CommandResult& r) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   return nlohmann::json::parse(r.out);
+}
+
+// spec/80 §S10 P12 through the problem file: a robot file's `limits: {continuous: true}` joint is
+// planned in SO(2) and unwrapped, so the trajectory crosses ±π the short way, monotonically.
+TEST(Cli, ContinuousJointIsUnwrappedInTheTrajectoryP12) {
+  const std::string out = freshDirectory("planar_continuous");
+  const CommandResult r = runTrajkit("solve problems/collision/planar_continuous.yaml --quiet --no-plots --out '" + out + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(out + "/trajectory.csv");
+  ASSERT_TRUE(in.good());
+  std::string line;
+  std::getline(in, line);
+  ASSERT_EQ(line.rfind("t,q1,q2,", 0), 0u) << line;
+  std::vector<double> q1;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::string cell;
+    std::getline(ss, cell, ',');  // t
+    std::getline(ss, cell, ',');
+    q1.push_back(std::stod(cell));
+  }
+  ASSERT_GE(q1.size(), 10u);
+  EXPECT_DOUBLE_EQ(q1.front(), -3.0);
+  EXPECT_NEAR(q1.back(), 3.0 - 2 * M_PI, 1e-9);
+  double variation = 0;
+  for (std::size_t k = 0; k + 1 < q1.size(); ++k) {
+    EXPECT_LE(q1[k + 1], q1[k] + 1e-12) << "not monotone at sample " << k;
+    variation += std::abs(q1[k + 1] - q1[k]);
+  }
+  EXPECT_NEAR(variation, 2 * M_PI - 6, 1e-9);  // 0.283185
 }
 
 TEST(Cli, VersionAndHelp) {

@@ -103,9 +103,12 @@ CollisionSetup readSetup(const Value& root, const ProblemContext& context) {
   readCollisionGeometry(root, context, s.robot, s.acm, s.world);
   if (s.robot.geometry.empty())
     root.at("robot", "").fail("robot '" + s.robot.name + "' has no collision geometry (give `geometry: {links: ...}` or use puma_book_cell)");
-  for (int i = 0; i < n; ++i)
-    if (!std::isfinite(s.robot.joints[i].limits.q_min) || !std::isfinite(s.robot.joints[i].limits.q_max))
-      root.at("robot", "").fail("joint " + std::to_string(i + 1) + " has no finite position limits (give `limits: {q_min, q_max}`)");
+  for (int i = 0; i < n; ++i) {
+    const JointLimits& l = s.robot.joints[i].limits;
+    if (!l.continuous && (!std::isfinite(l.q_min) || !std::isfinite(l.q_max)))
+      root.at("robot", "").fail("joint " + std::to_string(i + 1) +
+                                " has no finite position limits (give `limits: {q_min, q_max}`, or `continuous: true` in the robot file)");
+  }
   s.scene = readScene(root, context, s.robot);
 
   PlanRequest& r = s.request;

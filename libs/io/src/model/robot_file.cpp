@@ -15,8 +15,14 @@ namespace trajkit {
 namespace {
 
 JointLimits parseLimits(const io::Value& v, bool revolute) {
-  v.allowKeys({"q", "qd", "qdd", "tau"});
+  v.allowKeys({"q", "qd", "qdd", "tau", "continuous"});
   JointLimits l;
+  // An unlimited revolute joint (URDF's `continuous`): SO(2) in joint-space planning (spec/80 §S3.1).
+  if (auto c = v.find("continuous")) {
+    l.continuous = c->boolean();
+    if (l.continuous && !revolute) c->fail("expected false: only a revolute joint can be continuous");
+    if (l.continuous && v.find("q")) c->fail("a continuous joint has no position limits; remove 'q' or say continuous: false");
+  }
   if (auto q = v.find("q")) {
     const VecX range = revolute ? q->angles(2) : q->vector(2);
     if (!(range[0] < range[1])) q->fail("expected [min, max] with min < max");

@@ -248,6 +248,7 @@ std::string robotFileText(const Robot& robot) {
       auto bound = [](double x) { return std::isfinite(x) ? num(x) : std::string(x < 0 ? "-.inf" : ".inf"); };
       add("q: [" + bound(l.q_min) + ", " + bound(l.q_max) + "]");
     }
+    if (l.continuous) add("continuous: true");
     if (std::isfinite(l.qd_max)) add("qd: " + num(l.qd_max));
     if (std::isfinite(l.qdd_max)) add("qdd: " + num(l.qdd_max));
     if (std::isfinite(l.tau_max)) add("tau: " + num(l.tau_max));

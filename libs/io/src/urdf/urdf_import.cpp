@@ -213,6 +213,7 @@ Robot importUrdfText(const std::string& xml, const std::string& file, const Urdf
     const Vec3 axis(j->axis.x, j->axis.y, j->axis.z);
     if (!(axis.norm() > 0)) throwBadInput(where + ": joint '" + j->name + "' has a zero axis");
     g.axis = axis.normalized();
+    g.limits.continuous = j->type == urdf::Joint::CONTINUOUS;
     if (j->limits) {
       const urdf::JointLimits& l = *j->limits;
       if (j->type != urdf::Joint::CONTINUOUS && l.lower < l.upper) {

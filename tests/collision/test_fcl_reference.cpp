@@ -205,6 +205,33 @@ TEST(Backends, TreeClearanceEqualsPairwiseClearance) {
   }
 }
 
+// §S10 B3 (BIT* regression): BIT* through ompl::tools::Benchmark, 3 runs × 2 s on scene A,
+// completes; every run is reported within its budget, each row's status an OMPL code.
+TEST(Benchmark, BitStarCompletesB3) {
+  const auto w = referenceWorld("shelf");
+  const ReferenceProblem p = referenceProblem("shelf");
+  PlanRequest base;
+  base.start = p.start;
+  base.goal.q = p.goal;
+  base.seed = 7;
+  BenchmarkRequest req;
+  req.name = "trajkit-shelf-bitstar";
+  req.scene = "shelf";
+  req.planners = {{"BITstar", {}}};
+  req.runs = 3;
+  req.timeLimit = 2;
+  const BenchmarkResult b = runBenchmark(*w, base, req);
+  ASSERT_EQ(b.rows.size(), 3u);
+  for (const BenchmarkRow& r : b.rows) {
+    EXPECT_EQ(r.planner, "BITstar");
+    EXPECT_GE(r.status, 0);
+    EXPECT_LE(r.time, 2.5);
+  }
+  ASSERT_EQ(b.summary.size(), 1u);
+  EXPECT_EQ(b.summary[0].runs, 3);
+  EXPECT_EQ(b.log.rfind("OMPL version 1.5.2\n", 0), 0u);
+}
+
 TEST(Benchmark, PlannerArenaLogGrammarAndSuccessB1B4) {
   const auto w = referenceWorld("pillars");
   const ReferenceProblem p = referenceProblem("pillars");

@@ -3,6 +3,7 @@
 // references.
 #include <cmath>
 
+#include "trajkit/control/force_control.hpp"
 #include "trajkit/control/reference.hpp"
 #include "trajkit/io/robot_file.hpp"
 #include "trajkit/model/robot.hpp"
@@ -37,6 +38,39 @@ inline SimulationOptions rk4(double duration, double control_period, double step
   o.control_period = control_period;
   o.step = step;
   return o;
+}
+
+/// The wall tasks of spec/40 §7.6 (T-20…T-23): REF-ARM2 with its TCP at (1.15, 0.6), a wall x = 1.2 m
+/// (normal +x, K_E = 5000 N/m), task rows x, y.
+struct Wall {
+  Robot arm = refArm2();
+  TaskSpace task;
+  std::vector<ContactPlane> planes;
+  SimulationInput in;
+  Wall() {
+    task.rows = {0, 1};
+    ContactPlane c;
+    c.normal = Vec3::UnitX();
+    c.point = Vec3(1.2, 0, 0);
+    c.stiffness = 5000;
+    planes = {c};
+    in.q0 = Eigen::Vector2d(-0.384223, 1.730221);
+    in.qd0 = VecX::Zero(2);
+  }
+  SimulationOptions options(double duration, bool contact) const {
+    SimulationOptions o = rk4(duration, 1e-3, 2e-4);
+    if (contact) o.environment = planes;
+    return o;
+  }
+};
+
+/// Along the wall: x = 1.2, y = 0.6 + 0.05 sin t (T-22, T-23), 6 s.
+inline Reference alongTheWall() {
+  return Reference(2, [](double t, VecX& x, VecX& xd, VecX& xdd) {
+    x << 1.2, 0.6 + 0.05 * std::sin(t);
+    xd << 0, 0.05 * std::cos(t);
+    xdd << 0, -0.05 * std::sin(t);
+  }, 6);
 }
 
 }  // namespace trajkit::ctltest

@@ -15,27 +15,7 @@
 namespace trajkit {
 namespace {
 
-struct Wall {
-  Robot arm = ctltest::refArm2();
-  TaskSpace task;
-  std::vector<ContactPlane> planes;
-  SimulationInput in;
-  Wall() {
-    task.rows = {0, 1};
-    ContactPlane c;
-    c.normal = Vec3::UnitX();
-    c.point = Vec3(1.2, 0, 0);
-    c.stiffness = 5000;
-    planes = {c};
-    in.q0 = Eigen::Vector2d(-0.384223, 1.730221);
-    in.qd0 = VecX::Zero(2);
-  }
-  SimulationOptions options(double duration, bool contact) const {
-    SimulationOptions o = ctltest::rk4(duration, 1e-3, 2e-4);
-    if (contact) o.environment = planes;
-    return o;
-  }
-};
+using ctltest::Wall;
 
 TEST(Force, StartPoseIsTheSpecsT20) {
   const Wall w;
@@ -94,11 +74,7 @@ TEST(Force, ImpedanceFreeSpaceLyapunovT21) {
 // T-22: S = diag(0, 1): force 20 N along x against the wall, y tracks 0.6 + 0.05 sin t.
 TEST(Force, HybridPositionForceT22) {
   const Wall w;
-  const Reference ref(2, [](double t, VecX& x, VecX& xd, VecX& xdd) {
-    x << 1.2, 0.6 + 0.05 * std::sin(t);
-    xd << 0, 0.05 * std::cos(t);
-    xdd << 0, -0.05 * std::sin(t);
-  }, 6);
+  const Reference ref = ctltest::alongTheWall();
   HybridGains g;
   g.S = Eigen::Vector2d(0, 1);
   g.KP = VecX::Constant(2, 400);

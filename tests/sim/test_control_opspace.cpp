@@ -93,24 +93,8 @@ TEST(Opspace, RedundancyIdentitiesT24) {
   EXPECT_NEAR(singularityMeasure(J2), std::sqrt((J2 * J2.transpose()).determinant()), 1e-12);
 }
 
-struct Wall {
-  Robot arm = ctltest::refArm2();
-  std::vector<ContactPlane> planes;
-  SimulationInput in;
-  Reference ref = Reference(2, [](double t, VecX& x, VecX& xd, VecX& xdd) {
-    x << 1.2, 0.6 + 0.05 * std::sin(t);
-    xd << 0, 0.05 * std::cos(t);
-    xdd << 0, -0.05 * std::sin(t);
-  }, 6);
-  Wall() {
-    ContactPlane c;
-    c.normal = Vec3::UnitX();
-    c.point = Vec3(1.2, 0, 0);
-    c.stiffness = 5000;
-    planes = {c};
-    in.q0 = Eigen::Vector2d(-0.384223, 1.730221);  // TCP (1.15, 0.6)
-    in.qd0 = VecX::Zero(2);
-  }
+struct Wall : ctltest::Wall {
+  Reference ref = ctltest::alongTheWall();
   OpspaceForceGains forceGains() const {
     OpspaceForceGains f;
     f.S = Eigen::Vector2d(0, 1).asDiagonal();

@@ -19,22 +19,10 @@
 namespace trajkit {
 namespace {
 
-struct ConstrainedTask {
-  Robot arm = ctltest::refArm2();
-  TaskSpace task;
-  std::vector<ContactPlane> planes;
-  SimulationInput in;
+struct ConstrainedTask : ctltest::Wall {
   SlotineLiConstrainedGains g;
-  Reference ref;
+  Reference ref = ctltest::alongTheWall();
   ConstrainedTask() {
-    task.rows = {0, 1};
-    ContactPlane c;
-    c.normal = Vec3::UnitX();
-    c.point = Vec3(1.2, 0, 0);
-    c.stiffness = 5000;
-    planes = {c};
-    in.q0 = Eigen::Vector2d(-0.384223, 1.730221);
-    in.qd0 = VecX::Zero(2);
     g.S = Eigen::Vector2d(0, 1);
     g.Lambda = VecX::Constant(2, 10);
     g.KD = VecX::Constant(2, 40);
@@ -42,17 +30,8 @@ struct ConstrainedTask {
     g.F_a = Eigen::Vector2d(20, 0);
     g.KPF = VecX::Constant(2, 0.5);
     g.Kvf = VecX::Constant(2, 30);
-    ref = Reference(2, [](double t, VecX& x, VecX& xd, VecX& xdd) {
-      x << 1.2, 0.6 + 0.05 * std::sin(t);
-      xd << 0, 0.05 * std::cos(t);
-      xdd << 0, -0.05 * std::sin(t);
-    }, 6);
   }
-  SimulationOptions options(double duration) const {
-    SimulationOptions o = ctltest::rk4(duration, 1e-3, 2e-4);
-    o.environment = planes;
-    return o;
-  }
+  SimulationOptions options(double duration) const { return Wall::options(duration, true); }
   // |F_x − F_a| and |y_a − y| at the end of a run.
   std::pair<double, double> finalErrors(const SimulationResult& r) const {
     const Eigen::Index last = r.log.size() - 1;

@@ -8,5 +8,6 @@ trajkit_add_test(core_tests
     test_linalg.cpp
     test_jet.cpp
     test_parse_number.cpp
+    test_format.cpp
   LIBS trajkit::core
   LABELS core)

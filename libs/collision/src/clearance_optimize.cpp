@@ -5,20 +5,13 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
-#include <sstream>
 
 #include "trajkit/collision/clearance_constraints.hpp"
+#include "trajkit/core/format.hpp"
 
 namespace trajkit::collision {
 
 namespace {
-
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
 
 /// max |q̈_i| of the collocation interpolant (§O2.12): q̈ is linear between nodes in (T) and
 /// (LA), so its maximum is at a point; in (HS) it is the quadratic through q̈ at node, midpoint,
@@ -126,11 +119,11 @@ ClearanceOptimizeResult optimizeWithClearance(const CollisionWorld& world, optim
     if (c.ok && add.empty()) {
       out.rounds.push_back(info);
       out.status = ClearanceStatus::Certified;
-      out.message = "T = " + num(r.duration) + " s, certified at check_dt = " + num(o.checkDt) + " s, min clearance " +
-                    num(c.minClearance) + " m (" + c.minPair + ")";
+      out.message = "T = " + formatNumber(r.duration) + " s, certified at check_dt = " + formatNumber(o.checkDt) + " s, min clearance " +
+                    formatNumber(c.minClearance) + " m (" + c.minPair + ")";
       return out;
     }
-    info.failure = !c.ok ? "chord " + std::to_string(c.failedSegment) + " at t = " + num(s.t[static_cast<std::size_t>(c.failedSegment)]) +
+    info.failure = !c.ok ? "chord " + std::to_string(c.failedSegment) + " at t = " + formatNumber(s.t[static_cast<std::size_t>(c.failedSegment)]) +
                                " s is not certified"
                          : "pairs outside the active set come within the margin";
     out.rounds.push_back(info);

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -12,6 +11,7 @@
 #include "trajkit/control/output_feedback.hpp"
 #include "trajkit/control/state_space.hpp"
 #include "trajkit/core/error.hpp"
+#include "trajkit/core/format.hpp"
 
 namespace trajkit::control {
 
@@ -296,13 +296,6 @@ bool conjugateClosed(const CVec& set) {
   for (Eigen::Index i = 0; i < set.size(); ++i)
     if (!isRealValue(set(i)) && !containsValue(set, std::conj(set(i)))) return false;
   return true;
-}
-
-std::string fmtNumber(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
 }
 
 std::string dimsOf(const Mat& M) { return std::to_string(M.rows()) + "x" + std::to_string(M.cols()); }
@@ -642,16 +635,16 @@ GeneralisedPIDDesign designGeneralisedPid(const Mat& A, const Mat& B, const Mat&
     if (!accepted)
       at.failure = std::isfinite(at.maxResidualRealPart)
                        ? "residual spectrum not acceptable (best max Re = " +
-                             fmtNumber(at.maxResidualRealPart) + ")"
+                             formatNumber(at.maxResidualRealPart) + ")"
                        : lastFailure;
     out.attempts.push_back(at);
     if (accepted) return out;
   }
   std::string msg = "generalised PID (D.122): no p = dim z_1 in 1.." + std::to_string(pmax) +
                     " gave a residual spectrum eig(A_r1) with Re < 0";
-  if (opt.residualRealPartBound < 0.0) msg += " and Re <= " + fmtNumber(opt.residualRealPartBound);
+  if (opt.residualRealPartBound < 0.0) msg += " and Re <= " + formatNumber(opt.residualRealPartBound);
   if (std::isfinite(bestRe))
-    msg += "; best max Re = " + fmtNumber(bestRe) + " at p = " + std::to_string(bestP);
+    msg += "; best max Re = " + formatNumber(bestRe) + " at p = " + std::to_string(bestP);
   else if (!out.attempts.empty())
     msg += "; last failure: " + out.attempts.back().failure;
   msg += "; through P_0 only rank B_0 + rank A_12 - 1 poles can be placed";

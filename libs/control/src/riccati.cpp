@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -13,19 +12,13 @@
 
 #include "trajkit/control/c2d.hpp"
 #include "trajkit/core/error.hpp"
+#include "trajkit/core/format.hpp"
 
 namespace trajkit::control {
 
 namespace {
 
 Mat symmetrise(const Mat& P) { return 0.5 * (P + P.transpose()); }  // §0.4
-
-std::string fmt(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
 
 std::string modeList(const std::vector<Complex>& modes) {
   CVec v(static_cast<Eigen::Index>(modes.size()));
@@ -54,9 +47,9 @@ Reduced reduce(const Mat& A, const Mat& B, const Mat& Q, const Mat& R, const Mat
   requireRows(R, r, "R", "r×r input weight");
   const double qs = (Q - Q.transpose()).norm(), rs = (R - R.transpose()).norm();
   if (qs > 1e-10 * std::max(1.0, Q.norm()))
-    throwBadInput(std::string(who) + ": Q must be symmetric (‖Q − Qᵀ‖_F = " + fmt(qs) + ")");
+    throwBadInput(std::string(who) + ": Q must be symmetric (‖Q − Qᵀ‖_F = " + formatNumber(qs) + ")");
   if (rs > 1e-10 * std::max(1.0, R.norm()))
-    throwBadInput(std::string(who) + ": R must be symmetric (‖R − Rᵀ‖_F = " + fmt(rs) + ")");
+    throwBadInput(std::string(who) + ": R must be symmetric (‖R − Rᵀ‖_F = " + formatNumber(rs) + ")");
   Reduced d;
   d.N = N.size() == 0 ? Mat::Zero(n, r) : N;
   if (N.size() != 0) {
@@ -119,7 +112,7 @@ Mat solutionFromSubspace(const CMat& U, Eigen::Index n, double& rcond, const cha
   if (!(rcond > 1e-14))
     throwNumerical(std::string(who) +
                    ": the stable invariant subspace is not a graph (U₁₁ singular, rcond = " +
-                   fmt(rcond) + "); no stabilising solution can be formed");
+                   formatNumber(rcond) + "); no stabilising solution can be formed");
   const CMat P = lu.solve(U21.transpose()).transpose();
   return symmetrise(P.real());
 }
@@ -152,7 +145,7 @@ Mat dareSchur(const Reduced& d, RiccatiSummary& s, double boundaryTol) {
   Eigen::PartialPivLU<Mat> luA(d.At);
   if (!(luA.rcond() > 1e-12))
     throwNumerical("DARE Schur method needs Ã = A − BR⁻¹Nᵀ invertible (rcond = " +
-                   fmt(luA.rcond()) + "); use RiccatiMethod::Doubling");
+                   formatNumber(luA.rcond()) + "); use RiccatiMethod::Doubling");
   const Mat AinvT = luA.inverse().transpose();  // Ã⁻ᵀ
   Mat Z(2 * n, 2 * n);  // symplectic matrix of the DARE (Laub 1979)
   Z << d.At + d.G * AinvT * d.Qt, -d.G * AinvT, -AinvT * d.Qt, AinvT;
@@ -349,7 +342,7 @@ RiccatiSolution finish(const Mat& A, const Mat& B, const Mat& Q, const Mat& R, c
                    formatSpectrum(s.closedLoopPoles));
   if (!(s.relativeResidual <= o.maxRelativeResidual))
     throwNumerical(std::string(eq) + " (" + toString(s.method) + "): relative residual " +
-                   fmt(s.relativeResidual) + " exceeds " + fmt(o.maxRelativeResidual));
+                   formatNumber(s.relativeResidual) + " exceeds " + formatNumber(o.maxRelativeResidual));
   out.P = std::move(P);
   out.summary = std::move(s);
   return out;
@@ -533,8 +526,8 @@ RiccatiTrajectory riccatiODEBackward(const std::vector<Mat>& A, const std::vecto
     const double h = t[size_t(k) + 1] - t[size_t(k)];
     if (!(h > 0.0) || !std::isfinite(h))
       throwBadInput("riccatiODEBackward: time points must increase strictly (t[" +
-                    std::to_string(k) + "] = " + fmt(t[size_t(k)]) + ", t[" +
-                    std::to_string(k + 1) + "] = " + fmt(t[size_t(k) + 1]) + ")");
+                    std::to_string(k) + "] = " + formatNumber(t[size_t(k)]) + ", t[" +
+                    std::to_string(k + 1) + "] = " + formatNumber(t[size_t(k) + 1]) + ")");
     const Mat Nk = checkStep(pick(A, k), pick(B, k), pick(Q, k), pick(R, k), Ns, k, n);
     const Reduced d = reduce(pick(A, k), pick(B, k), pick(Q, k), pick(R, k), Nk, "Riccati ODE");
     Mat H(2 * n, 2 * n);  // (G.11)

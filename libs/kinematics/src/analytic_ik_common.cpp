@@ -2,23 +2,17 @@
 
 #include <Eigen/LU>  // determinant()
 #include <cmath>
-#include <cstdio>
 
 #include "trajkit/core/angle.hpp"
 #include "trajkit/core/error.hpp"
 #include "trajkit/core/euler.hpp"
+#include "trajkit/core/format.hpp"
 #include "trajkit/kinematics/forward.hpp"
 
 namespace trajkit::analytic_ik {
 namespace {
 
 std::string jointName(int i) { return "joint " + std::to_string(i + 1); }
-
-std::string fmt(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", x);
-  return buf;
-}
 
 double field(const DHJoint& j, const char* name) {
   const std::string f(name);
@@ -98,14 +92,14 @@ void Context::requireVariable(int i, JointVariable v) const {
 void Context::requireAlpha(int i, double alpha) const {
   if (std::abs(angleDiff(robot.joints[i].alpha, alpha)) > options.angle_tol)
     throwBadInput(family + " inverse: " + jointName(i) + " of '" + robot.name + "' must have alpha = " +
-                  fmt(rad2deg(alpha)) + " deg, got " + fmt(rad2deg(robot.joints[i].alpha)));
+                  formatNumber(rad2deg(alpha), 9) + " deg, got " + formatNumber(rad2deg(robot.joints[i].alpha), 9));
 }
 
 void Context::requireZero(int i, const char* name) const {
   const DHJoint& j = robot.joints[i];
   if (isVariable(j, name) || std::abs(field(j, name)) > eps_len)
     throwBadInput(family + " inverse: " + jointName(i) + " of '" + robot.name + "' must have " + name +
-                  " = 0 (constant), got " + (isVariable(j, name) ? std::string("a joint variable") : fmt(field(j, name))));
+                  " = 0 (constant), got " + (isVariable(j, name) ? std::string("a joint variable") : formatNumber(field(j, name), 9)));
 }
 
 void Context::requireNonZero(int i, const char* name) const {
@@ -120,7 +114,7 @@ int Context::requireRightAngle(int i) const {
   if (std::abs(angleDiff(a, kPi / 2)) <= options.angle_tol) return +1;
   if (std::abs(angleDiff(a, -kPi / 2)) <= options.angle_tol) return -1;
   throwBadInput(family + " inverse: " + jointName(i) + " of '" + robot.name +
-                "' must have alpha = +90 or -90 deg, got " + fmt(rad2deg(a)));
+                "' must have alpha = +90 or -90 deg, got " + formatNumber(rad2deg(a), 9));
 }
 
 double offsetOf(const DHJoint& j) {
@@ -205,7 +199,7 @@ IkResult finishSolutions(const Context& ctx, const Frame& T_BE, std::vector<Cand
     s.residual = (T.p - T_BE.p).norm() + rotationDistance(T.R, T_BE.R);
     if (!(s.residual <= ctx.options.residual_tol)) {
       ++dropped;
-      notes.push_back("branch " + c.branch + " failed the FK check (residual " + fmt(s.residual) + ")");
+      notes.push_back("branch " + c.branch + " failed the FK check (residual " + formatNumber(s.residual, 9) + ")");
       continue;
     }
     any_singular = any_singular || s.singular;

@@ -2,9 +2,9 @@
 #include "trajkit/optimize/collocation_problem.hpp"
 
 #include <cmath>
-#include <sstream>
 
 #include "trajkit/core/error.hpp"
+#include "trajkit/core/format.hpp"
 #include "trajkit/dynamics/rnea.hpp"
 
 namespace trajkit::optimize {
@@ -40,13 +40,6 @@ namespace {
   throwBadInput(message, where);
 }
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
-
 // Rest-to-rest double-integrator minimum time over distance d (§O5.3 item 2).
 double restToRestTime(double d, double v, double a) {
   if (d == 0) return 0;
@@ -62,16 +55,16 @@ void checkState(const CollocationProblem& p, const VecX& q, const std::string& k
   if (q.size() != n) fail(key + ".q", "expected " + std::to_string(n) + " joint values, got " + std::to_string(q.size()));
   for (int i = 0; i < n; ++i)
     if (q[i] < p.limits.q_min[i] || q[i] > p.limits.q_max[i])
-      fail(key + ".q", "joint " + std::to_string(i + 1) + " = " + num(q[i]) + " is outside its limits [" +
-                           num(p.limits.q_min[i]) + ", " + num(p.limits.q_max[i]) + "]");
+      fail(key + ".q", "joint " + std::to_string(i + 1) + " = " + formatNumber(q[i]) + " is outside its limits [" +
+                           formatNumber(p.limits.q_min[i]) + ", " + formatNumber(p.limits.q_max[i]) + "]");
   if (!rest || !p.dynamics.gravity) return;
   // §O5.3 item 1: holding a rest state needs |g_i(q)| within the torque limits.
   const VecX g = computeGravity(*p.robot, q);
   for (int i = 0; i < n; ++i)
     if (g[i] > p.limits.tau_max[i] || g[i] < p.limits.tau_min[i])
       fail(key + ".q", "static infeasibility: holding joint " + std::to_string(i + 1) + " at rest needs " +
-                           num(g[i]) + " N·m of gravity torque, the limits allow [" + num(p.limits.tau_min[i]) +
-                           ", " + num(p.limits.tau_max[i]) + "]");
+                           formatNumber(g[i]) + " N·m of gravity torque, the limits allow [" + formatNumber(p.limits.tau_min[i]) +
+                           ", " + formatNumber(p.limits.tau_max[i]) + "]");
 }
 
 bool isRest(const std::optional<VecX>& qd) { return qd && qd->isZero(0); }
@@ -138,7 +131,7 @@ std::vector<std::string> checkWellPosed(const CollocationProblem& p) {
     if (x->size() != n) fail(key, "expected " + std::to_string(n) + " values, got " + std::to_string(x->size()));
     for (int i = 0; i < n; ++i)
       if (std::abs((*x)[i]) > lim[i])
-        fail(key, "joint " + std::to_string(i + 1) + " = " + num((*x)[i]) + " exceeds its limit " + num(lim[i]) +
+        fail(key, "joint " + std::to_string(i + 1) + " = " + formatNumber((*x)[i]) + " exceeds its limit " + formatNumber(lim[i]) +
                       " (infeasible boundary state)");
   };
   checkVel(p.start.qd, p.limits.qd_max, "start.qd");
@@ -152,8 +145,8 @@ std::vector<std::string> checkWellPosed(const CollocationProblem& p) {
     if (!p.vias[v].time) continue;
     const double t = *p.vias[v].time;
     const std::string key = "vias[" + std::to_string(v) + "].time";
-    if (!(t > prev)) fail(key, "via times must increase strictly and be > 0 (got " + num(t) + " after " + num(prev) + ")");
-    if (p.time.fixed && !(t < p.time.T)) fail(key, "via time " + num(t) + " s is not before the end T = " + num(p.time.T) + " s");
+    if (!(t > prev)) fail(key, "via times must increase strictly and be > 0 (got " + formatNumber(t) + " after " + formatNumber(prev) + ")");
+    if (p.time.fixed && !(t < p.time.T)) fail(key, "via time " + formatNumber(t) + " s is not before the end T = " + formatNumber(p.time.T) + " s");
     prev = t;
   }
 
@@ -175,14 +168,14 @@ std::vector<std::string> checkWellPosed(const CollocationProblem& p) {
     if (!p.time.T_max_given)
       fail("time.mode", "a free duration with only energy, jerk or acceleration weights is ill-posed (the cost falls "
                         "as T grows, T → ∞); fix T (time.mode: fixed) or add objective.time > 0 or time.bounds");
-    warnings.push_back("free T without a time weight: the optimum is T = T_max = " + num(p.time.T_max) + " s");
+    warnings.push_back("free T without a time weight: the optimum is T = T_max = " + formatNumber(p.time.T_max) + " s");
   }
   // §O5.3 item 2: a fixed T shorter than the kinematic minimum.
   if (p.time.fixed) {
     if (!(p.time.T > 0)) fail("time.T", "expected a positive duration");
     const double Tkin = kinematicMinimumTime(p);
     if (p.time.T < Tkin)
-      fail("time.T", "T = " + num(p.time.T) + " s is shorter than the kinematic minimum " + num(Tkin) +
+      fail("time.T", "T = " + formatNumber(p.time.T) + " s is shorter than the kinematic minimum " + formatNumber(Tkin) +
                          " s that the velocity and acceleration limits allow");
   }
   return warnings;

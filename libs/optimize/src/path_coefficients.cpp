@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "format.hpp"
 #include "trajkit/core/error.hpp"
+#include "trajkit/core/format.hpp"
 #include "trajkit/dynamics/rnea.hpp"
 
 namespace trajkit::optimize {
@@ -146,7 +146,7 @@ double boundScale(double lo, double hi) {
 [[gnu::noinline]] void checkEmptyRow(RowKind kind, int joint, double s, double lo, double hi) {
   if (lo <= 0 && 0 <= hi) return;
   throwBadInput(std::string(kind == RowKind::Torque ? "torque" : "acceleration") + " limit of joint " + std::to_string(joint + 1) +
-                " excluded at s = " + num(s) + ": the bound [" + num(lo) + ", " + num(hi) +
+                " excluded at s = " + formatNumber(s) + ": the bound [" + formatNumber(lo) + ", " + formatNumber(hi) +
                 "] does not contain 0 and no speed can change that");
 }
 
@@ -253,9 +253,9 @@ void checkStaticTorques(const PathCoefficients& pc, const ToppProblem& p) {
     for (int i = 0; i < n; ++i) {
       const double g = pc.grid.g(i, k);
       if (g > trq.hi[i] || g < trq.lo[i])
-        throwBadInput("the static torque of joint " + std::to_string(i + 1) + " at s = " + num(pc.grid.s[k]) + " (gridpoint " +
-                      std::to_string(k) + ") is " + num(g) + " N·m, beyond its limits [" + num(trq.lo[i]) + ", " +
-                      num(trq.hi[i]) + "]: the robot cannot hold the path there");
+        throwBadInput("the static torque of joint " + std::to_string(i + 1) + " at s = " + formatNumber(pc.grid.s[k]) + " (gridpoint " +
+                      std::to_string(k) + ") is " + formatNumber(g) + " N·m, beyond its limits [" + formatNumber(trq.lo[i]) + ", " +
+                      formatNumber(trq.hi[i]) + "]: the robot cannot hold the path there");
     }
 }
 

@@ -5,8 +5,8 @@
 #include <chrono>
 #include <cmath>
 
-#include "format.hpp"
 #include "trajkit/core/error.hpp"
+#include "trajkit/core/format.hpp"
 #include "trajkit/optimize/nlp.hpp"
 #include "trajkit/optimize/path_coefficients.hpp"
 #include "trajkit/optimize/topp.hpp"
@@ -237,7 +237,7 @@ ToppResult solveToppConvex(const ToppProblem& p, const SolverOptions& options, c
     const int k = b0 > pc.b_max[0] * (1 + 1e-12) ? 0 : N;
     r.status = Status::Infeasible;
     r.failed_at = ToppFailure{k, p.grid[k], "velocity"};
-    r.message = "the boundary speed at s = " + num(p.grid[k], 8) + " exceeds the velocity limit (ṡ ≤ " + num(std::sqrt(pc.b_max[k]), 8) + ")";
+    r.message = "the boundary speed at s = " + formatNumber(p.grid[k], 8) + " exceeds the velocity limit (ṡ ≤ " + formatNumber(std::sqrt(pc.b_max[k]), 8) + ")";
     r.runtime_setup = seconds(t0, t1);
     return r;
   }
@@ -257,7 +257,7 @@ ToppResult solveToppConvex(const ToppProblem& p, const SolverOptions& options, c
     r.t = toppTimes(r.s, r.b);
     r.duration = r.t.back();
     r.energy = nlp.energy(r.b.data());
-    r.message = std::string(name(summary.status)) + ": T = " + num(r.duration, 8) + " s (convex, " + toString(p.scheme) + ", " +
+    r.message = std::string(name(summary.status)) + ": T = " + formatNumber(r.duration, 8) + " s (convex, " + toString(p.scheme) + ", " +
                 std::to_string(N) + " intervals, " + std::to_string(summary.iterations) + " Ipopt iterations)";
   } else if (succeeded(summary.status)) {
     r.status = Status::InternalError;

@@ -16,8 +16,8 @@
 #include <cmath>
 #include <span>
 
-#include "format.hpp"
 #include "trajkit/core/error.hpp"
+#include "trajkit/core/format.hpp"
 #include "trajkit/optimize/lp2d.hpp"
 #include "trajkit/optimize/path_coefficients.hpp"
 #include "trajkit/optimize/topp.hpp"
@@ -223,7 +223,7 @@ std::vector<double> toppTimes(const std::vector<double>& s, const std::vector<do
   for (std::size_t k = 0; k + 1 < s.size(); ++k) {
     const double den = std::sqrt(std::max(b[k], 0.0)) + std::sqrt(std::max(b[k + 1], 0.0));
     if (!(den > 0))
-      throwNumerical("the parameterisation stops on the interval s = [" + num(s[k]) + ", " + num(s[k + 1]) + "] (gridpoints " +
+      throwNumerical("the parameterisation stops on the interval s = [" + formatNumber(s[k]) + ", " + formatNumber(s[k + 1]) + "] (gridpoints " +
                      std::to_string(k) + ", " + std::to_string(k + 1) + "): b = 0 at both ends");
     t[k + 1] = t[k] + 2 * (s[k + 1] - s[k]) / den;  // Δt_k = 2Δ_k/(√b_k + √b_{k+1})   (§O4.4)
   }
@@ -260,8 +260,8 @@ ToppResult solveToppReachability(const ToppProblem& p, const PathCoefficients& p
   };
   if (bN > pc.b_max[N] * (1 + 1e-12))
     return fail(Status::Infeasible, N, "velocity",
-                "the end speed sd_end = " + num(p.sd_end) + " exceeds the velocity limit at s = " + num(p.grid[N]) +
-                    " (ṡ ≤ " + num(std::sqrt(pc.b_max[N])) + ")");
+                "the end speed sd_end = " + formatNumber(p.sd_end) + " exceeds the velocity limit at s = " + formatNumber(p.grid[N]) +
+                    " (ṡ ≤ " + formatNumber(std::sqrt(pc.b_max[N])) + ")");
   r.controllable[N] = {bN, bN};
 
   // Backward pass: K_k = [min x, max x] over Ω_k ∩ {x + 2Δ_k u ∈ K_{k+1}}.
@@ -281,7 +281,7 @@ ToppResult solveToppReachability(const ToppProblem& p, const PathCoefficients& p
       gen.rows(k, rows.data(), tags.data());
       const std::string binding = bindingLimit(stage, tags, d, pc.b_max[k], r.controllable[k + 1], hp);
       return fail(Status::Infeasible, k, binding,
-                  "no admissible speed at s = " + num(p.grid[k]) + " (gridpoint " + std::to_string(k) + "); binding: " + binding);
+                  "no admissible speed at s = " + formatNumber(p.grid[k]) + " (gridpoint " + std::to_string(k) + "); binding: " + binding);
     }
     xHi = std::min(xHi, pc.b_max[k]);
     r.controllable[k] = {std::clamp(xLo, 0.0, xHi), xHi};
@@ -290,8 +290,8 @@ ToppResult solveToppReachability(const ToppProblem& p, const PathCoefficients& p
   const double tol0 = 1e-9 * std::max(1.0, K0[1]);
   if (b0 > K0[1] + tol0 || b0 < K0[0] - tol0)
     return fail(Status::StartNotControllable, 0, b0 > K0[1] ? "start speed too high" : "start speed too low",
-                "start velocity not controllable: sd_start² = " + num(b0) + " is outside the controllable set [" + num(K0[0]) + ", " +
-                    num(K0[1]) + "] of ṡ² at s = " + num(p.grid[0]));
+                "start velocity not controllable: sd_start² = " + formatNumber(b0) + " is outside the controllable set [" + formatNumber(K0[0]) + ", " +
+                    formatNumber(K0[1]) + "] of ṡ² at s = " + formatNumber(p.grid[0]));
 
   // Forward pass: the greedy step, u_k the largest value the stage's lines (kept from the
   // backward pass) allow at x_k; rows on x alone have no line: K_k already respects them.
@@ -307,7 +307,7 @@ ToppResult solveToppReachability(const ToppProblem& p, const PathCoefficients& p
     const double ulo = lines.lowerAt(x, i), uhi = lines.upperAt(x, j);
     if (ulo > uhi + 1e-7 * std::max({1.0, std::abs(uhi), std::abs(ulo)}))
       return fail(Status::NumericalError, k, "forward pass",
-                  "the forward pass found no admissible acceleration at s = " + num(p.grid[k]) + " (gridpoint " +
+                  "the forward pass found no admissible acceleration at s = " + formatNumber(p.grid[k]) + " (gridpoint " +
                       std::to_string(k) + ") although the controllable set is not empty");
     const double xn = std::clamp(x + 2 * d * uhi, Kn[0], Kn[1]);
     r.a[k] = (xn - x) / (2 * d);
@@ -317,7 +317,7 @@ ToppResult solveToppReachability(const ToppProblem& p, const PathCoefficients& p
   r.t = toppTimes(r.s, r.b);
   r.duration = r.t.back();
   r.status = Status::Optimal;
-  r.message = "optimal: T = " + num(r.duration) + " s (reachability, " + toString(p.scheme) + ", " + std::to_string(N) + " intervals)";
+  r.message = "optimal: T = " + formatNumber(r.duration) + " s (reachability, " + toString(p.scheme) + ", " + std::to_string(N) + " intervals)";
   r.runtime_setup = seconds(t0, t1);
   r.runtime_solve = seconds(t1, Clock::now());
   return r;

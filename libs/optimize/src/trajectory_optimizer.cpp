@@ -6,9 +6,9 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
-#include <sstream>
 
 #include "trajkit/core/error.hpp"
+#include "trajkit/core/format.hpp"
 #include "trajkit/dynamics/rnea.hpp"
 #include "trajkit/optimize/collocation_functions.hpp"
 #include "trajkit/optimize/collocation_hessian.hpp"
@@ -83,13 +83,6 @@ TimeLayout layoutTime(const CollocationProblem& p) {
     L.total_hi = p.time.fixed ? p.time.T : p.time.T_max;
   }
   return L;
-}
-
-std::string num(double v, int precision = 6) {
-  std::ostringstream s;
-  s.precision(precision);
-  s << v;
-  return s.str();
 }
 
 class CollocationNlp final : public SparseNlp {
@@ -520,12 +513,12 @@ CollocationResult solveTrajectory(const CollocationProblem& p, const SolverOptio
   d.constraint_violation = r.summary.constraint_violation;
   d.time_budget = r.summary.time_budget_hit;
   if (r.summary.status == Status::Optimal || r.summary.status == Status::Acceptable)
-    d.detail = "T = " + num(r.duration, 8) + " s, J = " + num(r.objective.value, 8);
+    d.detail = "T = " + formatNumber(r.duration, 8) + " s, J = " + formatNumber(r.objective.value, 8);
   else if (!all.empty()) {
     const Violation& w = all.front();
     d.detail = w.kind + (w.joint >= 0 ? " joint " + std::to_string(w.joint + 1) : std::string()) +
-               (w.point >= 0 ? " at t ≈ " + num(w.t, 4) + " s (point " + std::to_string(w.point) + ")" : std::string()) +
-               " by " + num(w.amount, 3);
+               (w.point >= 0 ? " at t ≈ " + formatNumber(w.t, 4) + " s (point " + std::to_string(w.point) + ")" : std::string()) +
+               " by " + formatNumber(w.amount, 3);
   }
   if (r.summary.status != Status::InvalidOption && r.summary.status != Status::InternalError)
     r.summary.message = describe(r.summary.status, d);

@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
+#include "trajkit/core/format.hpp"
 #include "trajkit/planning/timing.hpp"
 
 namespace trajkit {
@@ -24,13 +24,6 @@ std::string viaName(const JointPlannerInput& in, int i) {
   if (i >= 0 && i < static_cast<int>(in.via.size()) && !in.via[i].label.empty())
     s += " ('" + in.via[i].label + "')";
   return s;
-}
-
-std::string num(double x) {
-  std::ostringstream os;
-  os.precision(10);
-  os << x;
-  return os.str();
 }
 
 [[noreturn]] void fail(JointPlanStatus st, const std::string& msg, int via, std::string key) {
@@ -56,7 +49,7 @@ void validate(const JointPlannerInput& in) {
     fail(JointPlanStatus::InvalidInput, e.message(), -1, e.where().key);
   }
   if (in.tau && !(std::isfinite(*in.tau) && *in.tau > 0))
-    fail(JointPlanStatus::InvalidInput, "tau must be positive, got " + num(*in.tau), -1, "tau");
+    fail(JointPlanStatus::InvalidInput, "tau must be positive, got " + formatNumber(*in.tau, 10), -1, "tau");
   if (in.tau_factor && !(std::isfinite(*in.tau_factor) && *in.tau_factor > 0))
     fail(JointPlanStatus::InvalidInput, "tau_factor must be positive", -1, "tau_factor");
   for (int i = 0; i < static_cast<int>(in.via.size()); ++i) {
@@ -77,7 +70,7 @@ void validate(const JointPlannerInput& in) {
            viaName(in, i) + ": give either a duration or a time, not both", i, key + ".time");
     if (v.duration && !(std::isfinite(*v.duration) && *v.duration > 0))
       fail(JointPlanStatus::InvalidInput,
-           viaName(in, i) + ": duration must be positive, got " + num(*v.duration), i,
+           viaName(in, i) + ": duration must be positive, got " + formatNumber(*v.duration, 10), i,
            key + ".duration");
     if (v.time && !std::isfinite(*v.time))
       fail(JointPlanStatus::InvalidInput, viaName(in, i) + ": time is not finite", i,
@@ -131,10 +124,10 @@ JointPlan planOrThrowFailure(const JointPlannerInput& in) {
         // Nominal passage at B of this unit is `start` on the user's clock (start point: 0).
         if (!(*v.time > lastTime))
           fail(JointPlanStatus::TimesOutOfOrder,
-               viaName(in, g.via) + ": time " + num(*v.time) + " s is not after the " +
+               viaName(in, g.via) + ": time " + formatNumber(*v.time, 10) + " s is not after the " +
                    (prevVia < 0 ? std::string("start point's passage time ")
                                 : viaName(in, prevVia) + "'s passage time ") +
-                   num(lastTime) + " s",
+                   formatNumber(lastTime, 10) + " s",
                g.via, key + ".time");
         prescribed = *v.time - start;
         what = "time";
@@ -143,14 +136,14 @@ JointPlan planOrThrowFailure(const JointPlannerInput& in) {
         if (*prescribed < Trule * (1 - 1e-12)) {
           std::string why;
           if (critical >= 0)
-            why = "joint " + std::to_string(critical) + " needs " + num(Trule) +
-                  " s at qd_max = " + num(in.qd_max[critical]) + " (|dq| = " +
-                  num(std::abs(qCn[critical] - qB[critical])) + ")";
+            why = "joint " + std::to_string(critical) + " needs " + formatNumber(Trule, 10) +
+                  " s at qd_max = " + formatNumber(in.qd_max[critical], 10) + " (|dq| = " +
+                  formatNumber(std::abs(qCn[critical] - qB[critical]), 10) + ")";
           else
-            why = "a segment lasts at least 2*tau = " + num(2 * tau) + " s";
+            why = "a segment lasts at least 2*tau = " + formatNumber(2 * tau, 10) + " s";
           fail(JointPlanStatus::InfeasibleTiming,
                viaName(in, g.via) + ": prescribed " + what + " gives a segment of " +
-                   num(*prescribed) + " s, too short: " + why,
+                   formatNumber(*prescribed, 10) + " s, too short: " + why,
                g.via, key + "." + what);
         }
         T = *prescribed;
@@ -177,14 +170,14 @@ JointPlan planOrThrowFailure(const JointPlannerInput& in) {
           const int bVia = segs.empty() ? -1 : goals[segs.size() - 1].via;
           fail(JointPlanStatus::InfeasibleTiming,
                "blend at " + at + ": joint " + std::to_string(i) + " acceleration " +
-                   num(amax[i]) + " exceeds qdd_max = " + num(in.qdd_max[i]) +
-                   " (tau = " + num(tau) + " s is too short)",
+                   formatNumber(amax[i], 10) + " exceeds qdd_max = " + formatNumber(in.qdd_max[i], 10) +
+                   " (tau = " + formatNumber(tau, 10) + " s is too short)",
                bVia, "tau");
         }
         if (vmax[i] > in.qd_max[i] * (1 + 1e-9))
           fail(JointPlanStatus::InfeasibleTiming,
-               viaName(in, g.via) + ": joint " + std::to_string(i) + " velocity " + num(vmax[i]) +
-                   " exceeds qd_max = " + num(in.qd_max[i]),
+               viaName(in, g.via) + ": joint " + std::to_string(i) + " velocity " + formatNumber(vmax[i], 10) +
+                   " exceeds qd_max = " + formatNumber(in.qd_max[i], 10),
                g.via, "via[" + std::to_string(g.via) + "]");
       }
     }
@@ -239,11 +232,11 @@ void checkJointLimits(const VecX& qdMax, const VecX& qddMax, int dof) {
   for (int i = 0; i < dof; ++i) {
     if (!(std::isfinite(qdMax[i]) && qdMax[i] > 0))
       throwBadInput("qd_max[" + std::to_string(i) + "] must be positive and finite, got " +
-                        num(qdMax[i]),
+                        formatNumber(qdMax[i], 10),
                     {"", 0, 0, "qd_max[" + std::to_string(i) + "]"});
     if (!(std::isfinite(qddMax[i]) && qddMax[i] > 0))
       throwBadInput("qdd_max[" + std::to_string(i) + "] must be positive and finite, got " +
-                        num(qddMax[i]),
+                        formatNumber(qddMax[i], 10),
                     {"", 0, 0, "qdd_max[" + std::to_string(i) + "]"});
   }
 }

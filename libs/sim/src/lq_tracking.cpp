@@ -5,25 +5,18 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <string>
 
 #include "trajkit/control/c2d.hpp"
 #include "trajkit/control/linearise.hpp"
 #include "trajkit/control/lqr.hpp"
 #include "trajkit/core/error.hpp"
+#include "trajkit/core/format.hpp"
 #include "trajkit/dynamics/rnea.hpp"
 #include "trajkit/sim/simulate.hpp"
 
 namespace trajkit {
 namespace {
-
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
 
 std::string shape(const MatX& M) { return std::to_string(M.rows()) + "x" + std::to_string(M.cols()); }
 
@@ -41,7 +34,7 @@ void requireWeight(const MatX& M, Eigen::Index size, const char* what, bool defi
   }
   const double minEig = Eigen::SelfAdjointEigenSolver<MatX>(M, Eigen::EigenvaluesOnly).eigenvalues().minCoeff();
   if (minEig < -1e-12 * scale)
-    throwBadInput(who + " must be positive semidefinite (smallest eigenvalue " + num(minEig) + ")");
+    throwBadInput(who + " must be positive semidefinite (smallest eigenvalue " + formatNumber(minEig) + ")");
 }
 
 }  // namespace
@@ -70,7 +63,7 @@ LqTrackingDesign designLqTracking(const Robot& robot, const LqTrackingReference&
   const Eigen::Index n = robot.dof();
   if (n == 0) throwBadInput("designLqTracking: the robot has no joints");
   if (!(Ts > 0) || !std::isfinite(Ts))
-    throwBadInput("designLqTracking: the control period Ts must be finite and > 0, got " + num(Ts));
+    throwBadInput("designLqTracking: the control period Ts must be finite and > 0, got " + formatNumber(Ts));
   if (!(options.time_tolerance > 0)) throwBadInput("designLqTracking: time_tolerance must be > 0");
   const Eigen::Index S = ref.t.size();
   if (S < 2)
@@ -87,8 +80,8 @@ LqTrackingDesign designLqTracking(const Robot& robot, const LqTrackingReference&
   if (!ref.t.allFinite()) throwBadInput("designLqTracking: reference.t must be finite");
   for (Eigen::Index k = 0; k + 1 < S; ++k)
     if (std::abs(ref.t[k + 1] - ref.t[k] - Ts) > options.time_tolerance * Ts)
-      throwBadInput("designLqTracking: the reference samples must be spaced by Ts = " + num(Ts) + " s; t[" +
-                    std::to_string(k + 1) + "] - t[" + std::to_string(k) + "] = " + num(ref.t[k + 1] - ref.t[k]));
+      throwBadInput("designLqTracking: the reference samples must be spaced by Ts = " + formatNumber(Ts) + " s; t[" +
+                    std::to_string(k + 1) + "] - t[" + std::to_string(k) + "] = " + formatNumber(ref.t[k + 1] - ref.t[k]));
   requireWeight(Q, 2 * n, "the state weight Q (on [q - q_ref; qd - qd_ref])", false);
   if (QN.size() != 0) requireWeight(QN, 2 * n, "the terminal weight QN (or an empty matrix)", false);
   requireWeight(R, n, "the torque weight R", true);
@@ -163,8 +156,8 @@ void LqTrackingController::compute(double t, const VecX& q, const VecX& qd, VecX
   const double s = (t - d_.t[0]) / d_.Ts;
   const double kr = std::round(s);
   if (std::abs(s - kr) > 1e-6)
-    throwBadInput("LqTrackingController: called at t = " + num(t) + " s, not a sample instant t_0 + k·Ts (t_0 = " +
-                  num(d_.t[0]) + " s, Ts = " + num(d_.Ts) + " s); set the control period to the design's Ts");
+    throwBadInput("LqTrackingController: called at t = " + formatNumber(t) + " s, not a sample instant t_0 + k·Ts (t_0 = " +
+                  formatNumber(d_.t[0]) + " s, Ts = " + formatNumber(d_.Ts) + " s); set the control period to the design's Ts");
   const int k = static_cast<int>(std::clamp(kr, 0.0, static_cast<double>(N)));
   const int kg = std::min(k, N - 1);  // hold the last gain after the horizon
   VecX x(2 * n);

@@ -32,13 +32,6 @@ double spectralNorm(const MatX& M) {
 
 }  // namespace
 
-std::string formatNumber(double x) {
-  std::ostringstream os;
-  os.precision(10);
-  os << x;
-  return os.str();
-}
-
 MatX readDesignMatrix(const Value& v) {
   if (v.isScalar()) return MatX::Constant(1, 1, v.number());
   if (v.isMap()) {
@@ -103,21 +96,21 @@ void requireSymmetric(const Value& v, const MatX& M, const std::string& what) {
   if (M.rows() != M.cols()) v.fail("expected " + what + " to be square, got " + shape(M.rows(), M.cols()));
   const double asym = (M - M.transpose()).norm();
   if (asym > 1e-10 * std::max(1.0, M.norm()))
-    v.fail("expected " + what + " to be symmetric (||M - M^T||_F = " + formatNumber(asym) + ")");
+    v.fail("expected " + what + " to be symmetric (||M - M^T||_F = " + formatNumber(asym, 10) + ")");
 }
 
 void requirePositiveSemidefinite(const Value& v, const MatX& M, const std::string& what) {
   requireSymmetric(v, M, what);
   const double lmin = minEigenvalue(M);
   if (lmin < -1e-10 * std::max(1.0, spectralNorm(M)))
-    v.fail("expected " + what + " to be positive semidefinite, but its smallest eigenvalue is " + formatNumber(lmin));
+    v.fail("expected " + what + " to be positive semidefinite, but its smallest eigenvalue is " + formatNumber(lmin, 10));
 }
 
 void requirePositiveDefinite(const Value& v, const MatX& M, const std::string& what) {
   requireSymmetric(v, M, what);
   const double lmin = minEigenvalue(M);
   if (!(lmin > 1e-12 * spectralNorm(M)))
-    v.fail("expected " + what + " to be positive definite, but its smallest eigenvalue is " + formatNumber(lmin));
+    v.fail("expected " + what + " to be positive definite, but its smallest eigenvalue is " + formatNumber(lmin, 10));
 }
 
 control::CVec readPoles(const Value& v) {

@@ -8,6 +8,7 @@
 #include "trajkit/control/riccati.hpp"
 #include "trajkit/control/state_space.hpp"
 #include "trajkit/core/error.hpp"
+#include "trajkit/core/format.hpp"
 #include "trajkit/io/problem.hpp"
 
 namespace trajkit::io {
@@ -39,9 +40,6 @@ control::CVec readPoles(const Value& v);
 
 /// Eigenvalues as [re, im] pairs, ordered by real part, then imaginary part.
 nlohmann::json spectrumJson(const control::CVec& v);
-
-/// A number with 10 significant digits, for messages.
-std::string formatNumber(double x);
 
 /// `method:` of the Riccati-based kinds: auto | schur | doubling | book_iteration.
 control::RiccatiMethod readRiccatiMethod(const std::optional<Value>& v, bool discrete);

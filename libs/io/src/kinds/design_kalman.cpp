@@ -48,7 +48,7 @@ ProblemKind designKalmanKind() {
       const Eigen::SelfAdjointEigenSolver<MatX> es(0.5 * (J + J.transpose()), Eigen::EigenvaluesOnly);
       if (es.eigenvalues()(0) < -1e-10 * std::max(1.0, es.eigenvalues().cwiseAbs().maxCoeff()))
         nv->fail("expected a cross-covariance Nn with the joint covariance [Qn Nn; Nn^T Rn] positive semidefinite, but its smallest eigenvalue is " +
-                 formatNumber(es.eigenvalues()(0)));
+                 formatNumber(es.eigenvalues()(0), 10));
     }
     const MatX Q = 0.5 * (G * Qn * G.transpose() + (G * Qn * G.transpose()).transpose()), S = G * Nn;
     control::RiccatiOptions options;

@@ -35,7 +35,7 @@ ProblemKind designLqrKind() {
       const Eigen::SelfAdjointEigenSolver<MatX> es(0.5 * (J + J.transpose()), Eigen::EigenvaluesOnly);
       if (es.eigenvalues()(0) < -1e-10 * std::max(1.0, es.eigenvalues().cwiseAbs().maxCoeff()))
         nv->fail("expected a cross weight N with [Q N; N^T R] positive semidefinite (a convex cost), but its smallest eigenvalue is " +
-                 formatNumber(es.eigenvalues()(0)));
+                 formatNumber(es.eigenvalues()(0), 10));
     }
     control::RiccatiOptions options;
     options.method = readRiccatiMethod(root.find("method"), sys.isDiscrete());

@@ -1,14 +1,18 @@
 // Model-reference adaptive control (Nicosia–Tomei, spec/40 §4.1): T-26 (the corrected Lyapunov
 // matrix (7.19)) and T-27 (the 1-DOF MRAC with the (7.16) gains, and its divergence with the
-// printed, negated P_L).
+// printed, negated P_L); the sampled layer δ the unit-vector law needs on a robot whose lightest
+// joint is mostly rotor (puma560 joint 5).
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 
 #include "control_test_setup.hpp"
+#include "sim_test_robots.hpp"
 #include "trajkit/control/mrac.hpp"
 #include "trajkit/core/error.hpp"
+#include "trajkit/dynamics/regressor.hpp"
 
 namespace trajkit {
 namespace {
@@ -144,6 +148,120 @@ TEST(Mrac, T27DivergesWithThePrintedLyapunovMatrix) {
   for (Eigen::Index k = 0; k < r.log.size() && !diverged; ++k)
     diverged = !std::isfinite(errorNorm(r, k)) || errorNorm(r, k) > 10;
   EXPECT_TRUE(diverged);
+}
+
+// The puma560 move of problems/control/puma560_mrac (the quintic of
+// data/trajectories/puma560_quintic.csv in closed form): rest to rest in 1 s, then held.
+Reference pumaQuintic(double duration) {
+  return Reference(6, [](double t, VecX& q, VecX& qd, VecX& qdd) {
+    VecX q0(6), dq(6);
+    q0 << 0, -M_PI / 4, M_PI / 2, 0, 0.5, 0;
+    dq << 1, M_PI / 4 - 0.2, 1.2 - M_PI / 2, 0.8, -0.8, 1.5;
+    const double s = std::clamp(t, 0.0, 1.0);
+    q = q0 + dq * (s * s * s * (10 - 15 * s + 6 * s * s));
+    qd = dq * (t < 1 ? 30 * s * s * (1 - s) * (1 - s) : 0.0);
+    qdd = dq * (t < 1 ? 60 * s * (1 - s) * (1 - 2 * s) : 0.0);
+  }, duration);
+}
+
+struct PumaMrac {
+  Robot plant = simtest::puma560();
+  Robot model;
+  Reference ref = pumaQuintic(1.5);
+  MracGains g;
+  SimulationOptions o = ctltest::rk4(1.5, 1e-4, 1e-4);
+  PumaMrac() {
+    VecX p = dynamicParameters(plant);  // model_estimate {scale: 0.8}: links and rotors at 80 %
+    p.head(kLinkParameterCount * 6) *= 0.8;
+    for (int i = 0; i < 6; ++i) p[kLinkParameterCount * 6 + kActuatorParameterCount * i] *= 0.8;
+    model = withDynamicParameters(plant, p);
+    std::vector<VecX> configurations;
+    VecX qa(6), qda(6), qdda(6);
+    for (int k = 0; k <= 150; ++k) {
+      ref.evaluate(k * 0.01, qa, qda, qdda);
+      configurations.push_back(qa);
+    }
+    const MracGainBounds b = mracGainBounds(model, configurations);  // (7.16) × 1.2
+    g.P_L = mracLyapunovMatrix(VecX::Constant(6, -1), VecX::Constant(6, -1), VecX::Ones(6), VecX::Ones(6));
+    g.k_u = 1.2 * b.k_u;
+    g.k_d1 = 1.2 * b.k_d1;
+    g.k_d3 = 1.2 * b.k_d3;
+    o.dynamics.friction = false;
+    o.log_period = 1e-4;  // every control instant
+  }
+  SimulationResult run(double delta, double k_i) const {
+    MracGains gd = g;
+    gd.delta = delta;
+    gd.k_i = k_i;
+    MracNicosiaTomei mrac(6, ref, gd);
+    SimulationInput in;
+    VecX qa(6), qda(6), qdda(6);
+    ref.evaluate(0, qa, qda, qdda);
+    in.q0 = qa;
+    in.qd0 = qda;
+    return simulate(plant, mrac, in, o);
+  }
+  double maxError(const SimulationResult& r, int j) const {
+    double e = 0;
+    VecX qa(6), qda(6), qdda(6);
+    for (Eigen::Index k = 0; k < r.log.size(); ++k) {
+      ref.evaluate(r.log.t[k], qa, qda, qdda);
+      e = std::max(e, std::abs(qa[j] - r.log.q(k, j)));
+    }
+    return e;
+  }
+  // Fraction of the control instants in [0.1, 0.9] s at which τ_j changes sign.
+  static double signFlips(const SimulationResult& r, int j) {
+    int flips = 0, count = 0;
+    for (Eigen::Index k = 1; k < r.log.size(); ++k)
+      if (r.log.t[k] > 0.1 && r.log.t[k] < 0.9) {
+        ++count;
+        flips += r.log.tau(k, j) * r.log.tau(k - 1, j) < 0;
+      }
+    return static_cast<double>(flips) / count;
+  }
+};
+
+TEST(Mrac, SampledLayerOfTheT27Plant) {
+  const MracGains g = t27Gains();
+  const MracSampledLayer l = mracSampledLayer(t27Plant(), t27Reference(), g, 1e-4, 0, 10, 1000);
+  EXPECT_NEAR(l.min_eig_H, 0.5, 1e-12);  // H = 0.5 everywhere
+  // M = k_u‖(0, 0, q̈_a)‖ + k_d1‖(q̇_a², q̇_a)‖ + k_d3 on the path: between its values at q̇_a = 0
+  // (|q̈_a| = 0.5) and at |q̇_a| = 0.5 plus k_u·0.5
+  const double Mq = g.k_u * 0.5 + g.k_d3, Mv = g.k_d1 * std::hypot(0.25, 0.5);
+  EXPECT_GE(l.max_magnitude, Mq - 1e-9);
+  EXPECT_LE(l.max_magnitude, Mq + Mv);
+  EXPECT_DOUBLE_EQ(l.delta_min, 1e-4 * l.max_magnitude * 1.0 / 0.5);  // J4 = 1 for R* = I
+  EXPECT_THROW(mracSampledLayer(t27Plant(), t27Reference(), g, 0, 0, 10), Error);
+}
+
+// The law sampled at 10 kHz on puma560 with the (7.16) gains: with δ = 1e-5 joint 5 (H55 ≈ 0.17 kg·m²,
+// almost all of it the rotor's G²Jm; the smallest eigenvalue of H) falls into a period-2 cycle, τ5 = ±M ≈ ±9000 N·m
+// every other sample, whose mean is zero whatever joint 5's error: it lags by 0.4 rad. With
+// δ ≥ delta_min and the integral term of (7.17) every joint tracks to
+// 2e-3 rad and the torques are the robot's own (|τ5| < 1 N·m).
+TEST(Mrac, Puma560NeedsTheSampledLayer) {
+  const PumaMrac p;
+  const MracSampledLayer l = mracSampledLayer(p.model, p.ref, p.g, p.o.control_period, 0, 1.5);
+  RecordProperty("delta_min", std::to_string(l.delta_min));
+  EXPECT_GT(l.delta_min, 1.0);
+
+  const SimulationResult bad = p.run(1e-5, 0);  // the last session's set-up
+  ASSERT_TRUE(bad.ok()) << bad.message;
+  EXPECT_GT(PumaMrac::signFlips(bad, 4), 0.9);
+  EXPECT_GT(bad.log.tau.col(4).cwiseAbs().maxCoeff(), 1000);
+  EXPECT_GT(p.maxError(bad, 4), 0.1);
+
+  // k_i of (7.17) holds gravity, which the layer's linear part M/δ cannot at rest (0.54 rad sag of
+  // joint 2 without it). With δ = 1e-5 and this k_i joint 5 lags only 0.014 rad, but still chatters ±9000 N·m.
+  const SimulationResult good = p.run(l.delta_min, 20000);
+  ASSERT_TRUE(good.ok()) << good.message;
+  for (int j = 0; j < 6; ++j) {
+    EXPECT_LT(p.maxError(good, j), 2e-3) << "joint " << j + 1;
+    EXPECT_LT(PumaMrac::signFlips(good, j), 0.01) << "joint " << j + 1;
+  }
+  EXPECT_LT(good.log.tau.col(4).cwiseAbs().maxCoeff(), 1.0);
+  EXPECT_LT(good.log.tau.cwiseAbs().maxCoeff(), 40.0);  // joint 2 under gravity: 36 N·m
 }
 
 TEST(Mrac, RejectsInconsistentGains) {

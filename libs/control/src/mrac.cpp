@@ -1,7 +1,9 @@
 #include "trajkit/control/mrac.hpp"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <cmath>
+#include <limits>
 
 #include "trajkit/core/error.hpp"
 #include "trajkit/dynamics/crba.hpp"
@@ -70,6 +72,39 @@ MracGainBounds mracGainBounds(const Robot& model, const std::vector<VecX>& confi
   return b;
 }
 
+double mracMagnitude(const MracGains& g, const VecX& e, const VecX& qdda, const VecX& q, const VecX& qd) {
+  // ‖u_M − T x‖ with u_M = (q_a, q̇_a, q̈_a), T x = (q, q̇, 0)   (7.9d)
+  const double uMinusTx = std::sqrt(e.squaredNorm() + qdda.squaredNorm());
+  double Q2 = qd.squaredNorm();  // ‖Q‖² = ‖ĥ(q̇)‖² + ‖q̇‖²   (7.5), (7.7)
+  const Eigen::Index n = qd.size();
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = i; j < n; ++j) Q2 += (qd[i] * qd[j]) * (qd[i] * qd[j]);
+  const double x = std::sqrt(q.squaredNorm() + qd.squaredNorm());
+  return g.k_u * uMinusTx + g.k_d1 * std::sqrt(Q2) + g.k_d2 * x + g.k_d3;  // (7.10a) with P_u = k_u I, (7.10b)
+}
+
+MracSampledLayer mracSampledLayer(const Robot& model, const Reference& ref, const MracGains& g, double Ts, double t0,
+                                  double duration, int samples) {
+  const int n = model.dof();
+  if (ref.dim() != n) throwBadInput("MRAC sampled layer: the reference has " + std::to_string(ref.dim()) + " joints, the robot " + std::to_string(n));
+  if (g.P_L.rows() != 2 * n || g.P_L.cols() != 2 * n) throwBadInput("MRAC sampled layer: P_L must be " + std::to_string(2 * n) + "×" + std::to_string(2 * n));
+  if (!(Ts > 0) || !(duration >= 0) || samples < 1) throwBadInput("MRAC sampled layer: needs Ts > 0, duration >= 0 and samples >= 1");
+  MracSampledLayer layer;
+  layer.min_eig_H = std::numeric_limits<double>::infinity();
+  VecX qa(n), qda(n), qdda(n);
+  const VecX e = VecX::Zero(2 * n);
+  for (int k = 0; k <= samples; ++k) {
+    ref.evaluate(t0 + duration * k / samples, qa, qda, qdda);
+    layer.max_magnitude = std::max(layer.max_magnitude, mracMagnitude(g, e, qdda, qa, qda));
+    const Eigen::SelfAdjointEigenSolver<MatX> eig(crba<double>(model, qa), Eigen::EigenvaluesOnly);
+    layer.min_eig_H = std::min(layer.min_eig_H, eig.eigenvalues().minCoeff());
+  }
+  if (!(layer.min_eig_H > 0)) throwNumerical("MRAC sampled layer: H(q) is not positive definite along the reference");
+  const double J4 = g.P_L.bottomRightCorner(n, n).diagonal().maxCoeff();  // ė's weight in y2 (7.9b)
+  layer.delta_min = Ts * layer.max_magnitude * J4 / layer.min_eig_H;
+  return layer;
+}
+
 MracNicosiaTomei::MracNicosiaTomei(int dof, Reference reference, MracGains gains)
     : n_(dof), ref_(std::move(reference)), g_(std::move(gains)) {
   if (ref_.dim() != n_) throwBadInput("MRAC: the reference has " + std::to_string(ref_.dim()) + " joints, the robot " + std::to_string(n_));
@@ -99,13 +134,7 @@ void MracNicosiaTomei::compute(double t, const VecX& q, const VecX& qd, VecX& ta
   e_.tail(n_) = qda_ - qd;
   y2_.noalias() = g_.P_L.bottomRows(n_) * e_;  // (7.9b)
   err_ = e_.norm();
-  // ‖u_M − T x‖ with u_M = (q_a, q̇_a, q̈_a), T x = (q, q̇, 0)   (7.9d)
-  const double uMinusTx = std::sqrt(e_.squaredNorm() + qdda_.squaredNorm());
-  double Q2 = qd.squaredNorm();  // ‖Q‖² = ‖ĥ(q̇)‖² + ‖q̇‖²   (7.5), (7.7)
-  for (int i = 0; i < n_; ++i)
-    for (int j = i; j < n_; ++j) Q2 += std::pow(qd[i] * qd[j], 2);
-  const double x = std::sqrt(q.squaredNorm() + qd.squaredNorm());
-  const double magnitude = g_.k_u * uMinusTx + g_.k_d1 * std::sqrt(Q2) + g_.k_d2 * x + g_.k_d3;  // (7.10)
+  const double magnitude = mracMagnitude(g_, e_, qdda_, q, qd);  // (7.10)
   if (started_ && g_.k_i > 0) integral_ += (t - t_prev_) * y2_;  // (7.17), rectangle rule at the samples
   started_ = true;
   t_prev_ = t;

@@ -507,9 +507,17 @@ ControllerSetup readController(const Value& c, const Robot& model, const Referen
     g.k_d2 = gain("k_d2", 0);
     g.k_d3 = gain("k_d3", bounds ? bounds->k_d3 : 0);
     g.k_i = gain("k_i", 0);
-    if (c.has("delta")) g.delta = c.at("delta", "").positive();
+    // δ: by default the layer the sampled law needs (mracSampledLayer; a smaller one lets the
+    // lightest joint chatter in a period-2 cycle with zero mean torque).
+    const MracSampledLayer layer = mracSampledLayer(model, ref, g, o.control_period, ref.startTime(), o.duration);
+    g.delta = c.has("delta") ? c.at("delta", "").positive() : layer.delta_min;
     setup.design = {{"P_L", toJson(g.P_L)}, {"k_u", g.k_u}, {"k_d1", g.k_d1}, {"k_d2", g.k_d2}, {"k_d3", g.k_d3},
                     {"k_i", g.k_i}, {"delta", g.delta}};
+    setup.design["sampled_layer"] = {{"delta_min", layer.delta_min}, {"max_magnitude", layer.max_magnitude},
+                                     {"min_eig_H", layer.min_eig_H}, {"delta_sufficient", g.delta >= layer.delta_min}};
+    if (g.delta < layer.delta_min)
+      setup.design["sampled_layer"]["note"] = "delta < delta_min = control_period * max magnitude / min eig H: the sampled "
+                                              "unit-vector law overshoots on the lightest joint and may chatter there";
     if (bounds)
       setup.design["bounds_7_16"] = {{"margin", margin}, {"k_u", bounds->k_u}, {"k_d1", bounds->k_d1}, {"k_d3", bounds->k_d3},
                                      {"max_trace_H", bounds->max_trace_H}, {"max_B1L1", bounds->max_B1L1},

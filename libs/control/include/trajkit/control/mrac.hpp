@@ -39,8 +39,32 @@ struct MracGains {
   double k_u = 0;      ///< P_u = k_u I_3n > 0
   double k_d1 = 0, k_d2 = 0, k_d3 = 0;  ///< ≥ 0 (7.10b)
   double k_i = 0;      ///< integral gain of (7.17), ≥ 0
-  double delta = 1e-5; ///< ‖y2‖ + δ in the unit vector, > 0 (T-27 reaches ‖e(10)‖ = 1.1e-3 with 1e-5, 2.0e-3 with 1e-3)
+  double delta = 1e-5; ///< ‖y2‖ + δ in the unit vector, > 0 (T-27 reaches ‖e(10)‖ = 1.1e-3 with 1e-5, 2.0e-3 with 1e-3);
+                       ///< a sampled law needs δ ≥ mracSampledLayer(...).delta_min, or it chatters (see there)
 };
+
+/// The scalar of the unit-vector law (7.9c)–(7.10b): k_u ‖u_M − T x‖ + k_d1 ‖Q‖ + k_d2 ‖x‖ + k_d3
+/// with u_M − T x = (e, q̈_a) (7.9d), e = x_M − x (2n), Q = (ĥ(q̇), q̇) (7.5), (7.7), x = (q, q̇).
+double mracMagnitude(const MracGains& g, const VecX& e, const VecX& qdda, const VecX& q, const VecX& qd);
+
+/// The layer δ that the law sampled every Ts (zero-order hold) needs [S]. Inside ‖y2‖ ≲ δ the law
+/// is linear, τ ≈ (M/δ) y2 with M = mracMagnitude, and one held sample changes y2 = J2 e_q + J4 ė
+/// (the last n rows of P_L) by Δy2 ≈ −Ts J4 H⁻¹ τ, i.e. y2 ↦ (I − Ts (M/δ) J4 H⁻¹) y2. That map
+/// does not overshoot (no eigenvalue below 0) iff δ ≥ Ts M λ_max(J4 H⁻¹), which holds for
+///   δ ≥ delta_min = Ts · max M · max J4_ii / min λ_min(H(q)).
+/// With a smaller δ the lightest axis (the smallest eigenvalue of H) falls into a period-2 cycle
+/// of amplitude ≈ Ts M λ_max(H⁻¹)/2 − δ in which its torque alternates ±M every sample: its mean
+/// torque is zero whatever its error, so that axis is not controlled at all (on puma560 with the
+/// (7.16) gains: ±9100 N·m at joint 5, whose H55 ≈ 0.17 kg·m² is mostly the rotor's G²Jm, and a
+/// 0.43 rad lag). M is taken along the reference with e = 0 (sampled at `samples` + 1 instants
+/// of [t0, t0 + duration]) and the eigenvalues of the model's H at those configurations.
+struct MracSampledLayer {
+  double delta_min = 0;      ///< the δ bound above
+  double max_magnitude = 0;  ///< max M along the reference (e = 0)
+  double min_eig_H = 0;      ///< min over the reference of λ_min(H(q_a))
+};
+MracSampledLayer mracSampledLayer(const Robot& model, const Reference& ref, const MracGains& g, double Ts, double t0,
+                                  double duration, int samples = 200);
 
 class MracNicosiaTomei final : public Controller {
  public:

@@ -8,6 +8,7 @@
 #include "trajkit/core/error.hpp"
 
 #include "control_test_setup.hpp"
+#include "sim_test_robots.hpp"
 #include "trajkit/control/force_control.hpp"
 #include "trajkit/dynamics/crba.hpp"
 #include "trajkit/kinematics/forward.hpp"
@@ -102,6 +103,81 @@ TEST(Force, RejectsBadSetups) {
   HybridGains g;
   g.S = Eigen::Vector2d(0.5, 1);
   EXPECT_THROW(HybridPositionForce(w.arm, w.task, ref, g, w.planes), Error);
+}
+
+// Implicit stiffness (6.60) on puma560 against a wall, the set-up of
+// problems/control/puma560_stiffness_wall: all six task axes, start at rest at a pose away from the
+// shoulder and elbow singularities (tool axis +x), wall 1 cm ahead (K_E = 20000 N/m), x_a 1 cm
+// behind it. (6.60) has no damping term; the robot's viscous friction C_s = G²B of (6.59) is the
+// damping of (6.66). Coulomb friction is removed (its stiction would hold the tool off).
+struct PumaWall {
+  Robot arm = simtest::puma560();
+  TaskSpace task;
+  std::vector<ContactPlane> planes;
+  SimulationInput in;
+  Frame T0;
+  Vec3 xa;
+  static constexpr double KE = 20000, Kp = 2000;
+  PumaWall() {
+    for (Actuator& a : arm.actuators) a.Tc_pos = a.Tc_neg = 0;
+    in.q0 = (VecX(6) << 0, 0.6, 3.14159, 0, 0.9708, 0).finished();
+    in.qd0 = VecX::Zero(6);
+    T0 = forwardKinematics<double>(arm, in.q0);
+    task.rows = {0, 1, 2, 3, 4, 5};
+    task.R_a = T0.R;
+    ContactPlane c;
+    c.normal = Vec3::UnitX();
+    c.point = T0.p + Vec3(0.01, 0, 0);
+    c.stiffness = KE;
+    planes = {c};
+    xa = T0.p + Vec3(0.02, 0, 0);
+  }
+  SimulationResult run(const Robot& model, const Robot& plant, double duration) const {
+    VecX x(6);
+    x << xa, 0, 0, 0;
+    Impedance law(model, task, ctltest::constant(x, duration), (VecX(6) << Kp, Kp, Kp, 50, 50, 50).finished(), VecX::Zero(6));
+    SimulationOptions o = ctltest::rk4(duration, 1e-3, 5e-4);  // step 5e-4: F error 9e-6 N (the problem, 1e-4: 8.5e-6 N)
+    o.environment = planes;
+    return simulate(plant, law, in, o);
+  }
+};
+
+// Static contact (spec/40 §3.4): at rest K_p (x_a − x*) = K_E (x* − x_E), so x* − x_E = K_p/(K_p + K_E)·1 cm
+// and F = K_E (x* − x_E) = 18.181818 N; the tangential axes and the orientation stay at the reference.
+TEST(Force, StiffnessStaticContactPuma560) {
+  const PumaWall w;
+  ASSERT_GT(w.T0.R.col(2).x(), 1 - 1e-6);  // the tool points into the wall
+  const SimulationResult r = w.run(w.arm, w.arm, 10);
+  ASSERT_TRUE(r.ok()) << r.message;
+  const Eigen::Index last = r.log.size() - 1;
+  const double F = w.KE * w.Kp / (w.Kp + w.KE) * 0.01;
+  EXPECT_NEAR(F, 18.181818, 1e-6);
+  RecordProperty("force_error", std::to_string(r.log.force(last, 0) - F));
+  RecordProperty("qd_final", std::to_string(r.log.qd.row(last).cwiseAbs().maxCoeff()));
+  EXPECT_NEAR(r.log.force(last, 0), F, 1e-5 * F);  // [8.5e-6 N]
+  EXPECT_NEAR(r.log.force(last, 1), 0, 1e-12);
+  EXPECT_NEAR(r.log.force(last, 2), 0, 1e-12);
+  const Frame T = forwardKinematics<double>(w.arm, r.q_final);
+  EXPECT_NEAR(T.p.x(), w.planes[0].point.x() + F / w.KE, 1e-7);
+  EXPECT_NEAR(T.p.y(), w.xa.y(), 1e-6);
+  EXPECT_NEAR(T.p.z(), w.xa.z(), 1e-6);
+  EXPECT_LT((T.R - w.T0.R).cwiseAbs().maxCoeff(), 1e-5);
+  EXPECT_LT(r.log.qd.row(last).cwiseAbs().maxCoeff(), 1e-4);  // at rest [1.5e-5 rad/s]
+
+  // The check bites: a gravity estimate 1 % low moves the equilibrium off the formula, and
+  // without the viscous friction (6.60) leaves the arm ringing against the wall.
+  Robot light = w.arm;
+  light.gravity *= 0.99;
+  const SimulationResult r2 = w.run(light, w.arm, 10);
+  ASSERT_TRUE(r2.ok()) << r2.message;
+  RecordProperty("force_error_light_gravity", std::to_string(r2.log.force(r2.log.size() - 1, 0) - F));
+  EXPECT_GT(std::abs(r2.log.force(r2.log.size() - 1, 0) - F), 1e-3);
+  Robot frictionless = w.arm;
+  for (Actuator& a : frictionless.actuators) a.B = 0;
+  const SimulationResult r3 = w.run(frictionless, frictionless, 3);
+  ASSERT_TRUE(r3.ok()) << r3.message;
+  RecordProperty("qd_frictionless", std::to_string(r3.log.qd.row(r3.log.size() - 1).cwiseAbs().maxCoeff()));
+  EXPECT_GT(r3.log.qd.row(r3.log.size() - 1).cwiseAbs().maxCoeff(), 1e-2);
 }
 
 }  // namespace

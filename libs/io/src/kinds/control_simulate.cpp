@@ -203,7 +203,43 @@ struct ControllerSetup {
   double eta = 0;           // sliding_siso: for the reaching-time bound (5.101)
   nlohmann::json design;    // what the controller's design computed (written as result.json "design")
   OpspaceReport opspace;    // operational-space controllers
+  VecX Kp;                  // stiffness, impedance: for the static contact equilibrium
 };
+
+/// The static contact equilibrium of stiffness / impedance control against one plane (spec/40
+/// §3.4 [S], with the plane's K_E n nᵀ for K_E): (K_p + K_E n nᵀ) x* = K_p x_a + K_E n nᵀ x_E over
+/// the task's position axes, F = K_E (n·(x* − x_E)) n when that is > 0 (else no contact, x* = x_a).
+/// Compared with the run's end (x_a: the reference there). Null unless there is exactly one plane
+/// whose normal lies within the task's position axes.
+nlohmann::json staticContact(const ControllerSetup& setup, const std::vector<ContactPlane>& env, const VecX& xa_end,
+                             const VecX& x_end, const Vec3& F_end, const VecX& qd_end) {
+  if (env.size() != 1 || setup.Kp.size() == 0) return nullptr;
+  std::vector<int> pos;  // task entries that are position axes
+  for (int i = 0; i < setup.task.dim(); ++i)
+    if (setup.task.rows[static_cast<std::size_t>(i)] < 3) pos.push_back(i);
+  const ContactPlane& c = env[0];
+  const Eigen::Index p = static_cast<Eigen::Index>(pos.size());
+  VecX nP(p), xa(p), xE(p), xe(p), Kp(p);
+  for (Eigen::Index i = 0; i < p; ++i) {
+    const int k = pos[static_cast<std::size_t>(i)], axis = setup.task.rows[static_cast<std::size_t>(k)];
+    nP[i] = c.normal[axis];
+    xE[i] = c.point[axis];
+    xa[i] = xa_end[k];
+    xe[i] = x_end[k];
+    Kp[i] = setup.Kp[k];
+  }
+  if (std::abs(nP.squaredNorm() - 1) > 1e-12) return nullptr;  // the normal leaves the task's position axes
+  VecX xs = xa;
+  Vec3 F = Vec3::Zero();
+  if (nP.dot(xa - xE) > 0) {  // x_a behind the surface: contact at equilibrium
+    const MatX A = MatX(Kp.asDiagonal()) + c.stiffness * nP * nP.transpose();
+    xs = A.ldlt().solve(VecX(Kp.cwiseProduct(xa) + c.stiffness * nP * nP.dot(xE)));
+    F = c.stiffness * nP.dot(xs - xE) * c.normal;  // the robot on the environment (§1.5)
+  }
+  return {{"x_star", toJson(xs)}, {"force", toJson(VecX(F))}, {"final_force_error", (F_end - F).norm()},
+          {"final_position_error", (xe - xs).norm()}, {"final_max_abs_qd", qd_end.cwiseAbs().maxCoeff()},
+          {"formula", "(K_p + K_E n n^T) x* = K_p x_a + K_E n n^T x_E over the task's position axes (spec/40 §3.4)"}};
+}
 
 /// The robust term (7.42) and dead zone (7.46) keys shared by both Slotine–Li forms.
 void readSlotineLiRobust(const Value& c, int n, SlotineLiGains& g) {
@@ -583,6 +619,7 @@ ControllerSetup readController(const Value& c, const Robot& model, const Referen
       if (type == "stiffness" && c.has("Kv")) c.at("Kv", "").fail("stiffness control (6.60) has no Kv; use type: impedance");
       if (auto o = c.find("orientation")) setup.task.R_a = o->rotation();
       const TaskSpace task = setup.task;
+      setup.Kp = Kp;
       setup.make = [=] { return std::make_unique<Impedance>(model, task, ref, Kp, Kv); };
     } else if (type.rfind("opspace_", 0) == 0) {
       readOpspace(c, type, model, ref, env, n, o.dynamics, setup);  // the model with the plant's terms
@@ -849,6 +886,9 @@ ProblemKind controlSimulateKind() {
       if (!env.empty()) {
         j["contact_force"] = {{"final", toJson(VecX(log.force.row(N - 1).transpose()))},
                               {"max_abs", columnStatistics(log.force)["max_abs"]}};
+        const nlohmann::json sc = staticContact(setup, env, xref.row(N - 1).transpose(), x.row(N - 1).transpose(),
+                                                log.force.row(N - 1).transpose(), log.qd.row(N - 1).transpose());
+        if (!sc.is_null()) j["contact_force"]["static_contact"] = sc;
       }
       if (type == "sliding_siso") {
         // Signals s, phi. Reaching: outside the layer d/dt(|s| − φ) ≤ −η ((5.100), (5.142)), so

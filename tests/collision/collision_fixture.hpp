@@ -1,6 +1,7 @@
 #pragma once
 // Shared pieces of the collision tests: the PUMA cell robot, reference worlds and a one-shape
 // robot for pairwise distance checks.
+#include <cstdint>
 #include <memory>
 
 #include "trajkit/collision/reference_scenes.hpp"
@@ -38,6 +39,16 @@ inline std::unique_ptr<collision::CollisionWorld> pairWorld(ShapeSpec a, ShapeSp
 
 inline collision::SignedDistance pairDistance(const ShapeSpec& a, const ShapeSpec& b) {
   return pairWorld(a, b)->signedDistance(0, 1, VecX::Zero(1));
+}
+
+/// A configuration of the PUMA cell drawn uniformly within its joint limits.
+inline VecX uniformPumaConfiguration(std::uint64_t& state) {
+  VecX q(6);
+  for (int i = 0; i < 6; ++i) {
+    const JointLimits& l = pumaCell().joints[i].limits;
+    q[i] = l.q_min + (l.q_max - l.q_min) * collision::portableUniform(state);
+  }
+  return q;
 }
 
 inline constexpr double deg = M_PI / 180;

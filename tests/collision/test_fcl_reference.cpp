@@ -160,11 +160,7 @@ TEST(Backends, BroadphaseAndPairwiseAgreeG7) {
     int valid = 0, mismatches = 0;
     const int N = 5000;
     for (int k = 0; k < N; ++k) {
-      VecX q(6);
-      for (int i = 0; i < 6; ++i) {
-        const JointLimits& l = pumaCell().joints[i].limits;
-        q[i] = l.q_min + (l.q_max - l.q_min) * portableUniform(state);
-      }
+      const VecX q = uniformPumaConfiguration(state);
       const bool b = broad.inCollision(q);
       mismatches += b != pair.inCollision(q);
       mismatches += broadPadded.inCollision(q, true) != pairPadded.inCollision(q, true);
@@ -188,11 +184,7 @@ TEST(Backends, TreeClearanceEqualsPairwiseClearance) {
     int mismatches = 0, penetrating = 0;
     const int N = 2000;
     for (int k = 0; k < N; ++k) {
-      VecX q(6);
-      for (int i = 0; i < 6; ++i) {
-        const JointLimits& l = pumaCell().joints[i].limits;
-        q[i] = l.q_min + (l.q_max - l.q_min) * portableUniform(state);
-      }
+      const VecX q = uniformPumaConfiguration(state);
       const Clearance b = broad.clearance(q), p = pair.clearance(q);
       const bool same = b.d == p.d && b.certified == p.certified && b.pair == p.pair && b.detail.pA == p.detail.pA &&
                         b.detail.pB == p.detail.pB;

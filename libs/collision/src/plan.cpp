@@ -3,6 +3,8 @@
 
 #include "trajkit/collision/benchmark.hpp"
 
+#include "planner_injection.hpp"
+
 #include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ProjectionEvaluator.h>
@@ -474,6 +476,11 @@ std::vector<IkCandidate> goalCandidates(const CollisionWorld& world, const Frame
 }
 
 PlanResult planCollisionFree(const CollisionWorld& world, const PlanRequest& req) {
+  return planCollisionFreeWith(world, req,
+                               [&](const ob::SpaceInformationPtr& si) { return makePlannerObject(req.planner, si); });
+}
+
+PlanResult planCollisionFreeWith(const CollisionWorld& world, const PlanRequest& req, const PlannerFactory& makePlanner) {
   PlanResult res;
   const Robot& robot = world.robot();
   const int n = robot.dof();
@@ -564,7 +571,7 @@ PlanResult planCollisionFree(const CollisionWorld& world, const PlanRequest& req
   if (!req.optimize) objective->setCostThreshold(objective->infiniteCost());
   pdef->setOptimizationObjective(objective);
 
-  ob::PlannerPtr planner = makePlannerObject(req.planner, s.si);
+  ob::PlannerPtr planner = makePlanner(s.si);
   for (const auto& [key, value] : req.params) {
     if (!planner->params().hasParam(key)) {
       std::vector<std::string> names;

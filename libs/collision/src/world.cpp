@@ -2,6 +2,8 @@
 // spec/80 §S2.8 (never enable_signed_distance: its fallback asserts inside libfcl).
 #include "trajkit/collision/world.hpp"
 
+#include "world_internals.hpp"
+
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
@@ -14,9 +16,12 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cassert>
 #include <cmath>
 #include <memory>
 #include <set>
+#include <stdexcept>
+#include <tuple>
 #include <unordered_map>
 
 #include "trajkit/core/error.hpp"
@@ -245,28 +250,67 @@ struct CollisionWorld::Impl {
         for (int o : pairwiseObstacles)
           if (const int k = environmentPair(s, o); k >= 0) visitPair(k, T, c);
     if (treeObstacles.empty()) return c;
-    struct Data {
-      const Impl* w;
-      const std::vector<Frame>* T;
-      Clearance* c;
-    } data{this, &T, &c};
-    auto callback = [](fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* p, double& dist) {
-      Data& d = *static_cast<Data*>(p);
-      const int a = *static_cast<const int*>(o1->getUserData()), b = *static_cast<const int*>(o2->getUserData());
-      const int s = a < d.w->robotShapes ? a : b, o = a < d.w->robotShapes ? b : a;
-      if (const int k = d.w->environmentPair(s, o); k >= 0) d.w->visitPair(k, *d.T, *d.c);
-      dist = pruneLevel(*d.c);  // FCL skips subtrees whose AABB distance is not below it
-      return false;
-    };
+    DistanceQuery data{this, &T, &c};
     QueryObjects& q = queryObjects();
     for (int s = 0; s < robotShapes; ++s) {
       if (shapes[s].link == 0) continue;  // link-0 pairs were settled at load (§S2.5)
       fcl::CollisionObjectd& obj = *q.plain[s];
       obj.setTransform(toFcl(T[s]));
       obj.computeAABB();  // setTransform alone leaves the AABB stale (§S2.7)
-      env->distance(&obj, &data, callback);
+      env->distance(&obj, &data, distanceCallback);
     }
     return c;
+  }
+
+  /// The shape index an FCL object carries as user_data (§S10 G9).
+  static int shapeOf(const fcl::CollisionObjectd* obj) {
+    assert(obj->getUserData() != nullptr && "an FCL object without its shape index (spec/80 S10 G9)");
+    return *static_cast<const int*>(obj->getUserData());
+  }
+  /// The debug check of §S10 G9 where objects are created and registered (Debug and the
+  /// sanitizer build leave NDEBUG undefined): every object a callback can receive is tagged.
+  static void checkTagged([[maybe_unused]] const fcl::CollisionObjectd& obj) {
+    assert(obj.getUserData() != nullptr && "an FCL object without its shape index (spec/80 S10 G9)");
+  }
+  /// (moving shape, obstacle) of a broadphase candidate pair, in either argument order: the
+  /// tree passes its own object first (broadphase_dynamic_AABB_tree-inl.h), but FCL's callback
+  /// contract does not promise an order, so the callbacks identify the two by their tags.
+  std::pair<int, int> movingAndObstacle(const fcl::CollisionObjectd* o1, const fcl::CollisionObjectd* o2) const {
+    const int a = shapeOf(o1), b = shapeOf(o2);
+    return a < robotShapes ? std::pair{a, b} : std::pair{b, a};
+  }
+
+  /// Broadphase collision callback data of environmentCollision: the pair it decided last.
+  struct CollisionQuery {
+    const Impl* w;
+    const std::vector<Frame>* T;
+    bool padded;
+    bool hit = false;
+    int shape = -1, obstacle = -1;
+  };
+  /// Robot–obstacle candidate of the tree: collide() decides, as the pairwise backend does.
+  static bool collisionCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* p) {
+    CollisionQuery& d = *static_cast<CollisionQuery*>(p);
+    std::tie(d.shape, d.obstacle) = d.w->movingAndObstacle(o1, o2);
+    d.hit = d.w->collide(d.shape, d.obstacle, *d.T, d.padded);
+    return d.hit;  // stop at the first contact
+  }
+
+  /// Broadphase distance callback data of treeClearance: the running minimum.
+  struct DistanceQuery {
+    const Impl* w;
+    const std::vector<Frame>* T;
+    Clearance* c;
+    int shape = -1, obstacle = -1;
+  };
+  /// Visits the candidate pair and reports the running minimum (+ the largest margin) as FCL's
+  /// pruning distance: FCL skips subtrees whose AABB distance is not below it.
+  static bool distanceCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* p, double& dist) {
+    DistanceQuery& d = *static_cast<DistanceQuery*>(p);
+    std::tie(d.shape, d.obstacle) = d.w->movingAndObstacle(o1, o2);
+    if (const int k = d.w->environmentPair(d.shape, d.obstacle); k >= 0) d.w->visitPair(k, *d.T, *d.c);
+    dist = pruneLevel(*d.c);
+    return false;
   }
 
   /// The moving shapes' FCL objects of the calling thread (OMPL may check from two threads).
@@ -283,6 +327,8 @@ struct CollisionWorld::Impl {
       q.padded.push_back(std::make_unique<fcl::CollisionObjectd>(shapes[s].padded));
       q.plain.back()->setUserData(const_cast<int*>(&tags[s]));
       q.padded.back()->setUserData(const_cast<int*>(&tags[s]));
+      checkTagged(*q.plain.back());
+      checkTagged(*q.padded.back());
     }
     return q;
   }
@@ -307,6 +353,7 @@ struct CollisionWorld::Impl {
       for (auto* obj : {envObjects.back().get(), envPaddedObjects.back().get()}) {
         obj->setUserData(&tags[o]);
         obj->computeAABB();
+        checkTagged(*obj);
       }
       env->registerObject(envObjects.back().get());
       envPadded->registerObject(envPaddedObjects.back().get());
@@ -318,19 +365,7 @@ struct CollisionWorld::Impl {
   /// Robot–obstacle contact by the broadphase: the tree proposes AABB-overlapping obstacles,
   /// collide() decides, as the pairwise backend does.
   bool environmentCollision(const std::vector<Frame>& T, bool padded) const {
-    struct Data {
-      const Impl* w;
-      const std::vector<Frame>* T;
-      bool padded, hit = false;
-    } data{this, &T, padded};
-    auto callback = [](fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* p) {
-      Data& d = *static_cast<Data*>(p);
-      // The tree passes its own object first (broadphase_dynamic_AABB_tree-inl.h); identify by tag.
-      const int a = *static_cast<const int*>(o1->getUserData()), b = *static_cast<const int*>(o2->getUserData());
-      const int s = a < d.w->robotShapes ? a : b, o = a < d.w->robotShapes ? b : a;
-      d.hit = d.w->collide(s, o, *d.T, d.padded);
-      return d.hit;  // stop at the first contact
-    };
+    CollisionQuery data{this, &T, padded};
     QueryObjects& q = queryObjects();
     const fcl::DynamicAABBTreeCollisionManagerd& tree = padded ? *envPadded : *env;
     for (int s = 0; s < robotShapes; ++s) {
@@ -343,7 +378,7 @@ struct CollisionWorld::Impl {
         fcl::CollisionObjectd& obj = *(padded ? q.padded : q.plain)[s];
         obj.setTransform(toFcl(T[s]));
         obj.computeAABB();  // setTransform alone leaves the AABB stale (§S2.7)
-        tree.collide(&obj, &data, callback);
+        tree.collide(&obj, &data, collisionCallback);
         if (data.hit) return true;
       }
       for (int o : pairwiseObstacles)
@@ -660,6 +695,83 @@ Counters CollisionWorld::counters() const {
 void CollisionWorld::resetCounters() const {
   impl_->stateChecks = 0;
   impl_->distanceQueries = 0;
+}
+
+std::vector<FclObjectTag> WorldInternals::fclObjects(const CollisionWorld& world) {
+  const CollisionWorld::Impl& w = *world.impl_;
+  std::vector<FclObjectTag> out;
+  auto add = [&](const char* set, int shape, const fcl::CollisionObjectd& obj) {
+    out.push_back({set, shape, static_cast<const int*>(obj.getUserData())});
+  };
+  // The objects the trees hold (not our list of them), each with the obstacle it was built for.
+  for (const bool padded : {false, true}) {
+    std::vector<fcl::CollisionObjectd*> held;
+    (padded ? w.envPadded : w.env)->getObjects(held);
+    const auto& built = padded ? w.envPaddedObjects : w.envObjects;
+    for (const fcl::CollisionObjectd* obj : held) {
+      int shape = -1;
+      for (std::size_t k = 0; k < built.size(); ++k)
+        if (built[k].get() == obj) shape = w.treeObstacles[k];
+      add(padded ? "padded obstacle tree" : "obstacle tree", shape, *obj);
+    }
+  }
+  const CollisionWorld::Impl::QueryObjects& q = w.queryObjects();
+  for (int s = 0; s < w.robotShapes; ++s) {
+    add("moving", s, *q.plain[static_cast<std::size_t>(s)]);
+    add("moving padded", s, *q.padded[static_cast<std::size_t>(s)]);
+  }
+  return out;
+}
+
+std::vector<int> WorldInternals::treeObstacles(const CollisionWorld& world) { return world.impl_->treeObstacles; }
+
+std::size_t WorldInternals::treeIndex(const CollisionWorld& world, int shape, int obstacle) {
+  const CollisionWorld::Impl& w = *world.impl_;
+  const auto it = std::find(w.treeObstacles.begin(), w.treeObstacles.end(), obstacle);
+  if (shape < 0 || shape >= w.robotShapes || it == w.treeObstacles.end())
+    throw std::invalid_argument("the callbacks take a moving shape and an obstacle of the tree");
+  return static_cast<std::size_t>(it - w.treeObstacles.begin());
+}
+
+namespace {
+
+/// The FCL objects of moving shape s (placed at T) and tree obstacle o, in FCL's order or swapped.
+std::pair<fcl::CollisionObjectd*, fcl::CollisionObjectd*> callbackArguments(fcl::CollisionObjectd& moving, const Frame& T,
+                                                                           fcl::CollisionObjectd* obstacle, bool swapped) {
+  moving.setTransform(toFcl(T));
+  moving.computeAABB();
+  return swapped ? std::pair{obstacle, &moving} : std::pair{&moving, obstacle};
+}
+
+}  // namespace
+
+CollisionCallbackOutcome WorldInternals::collisionCallback(const CollisionWorld& world, int shape, int obstacle,
+                                                           const VecX& q, bool padded, bool swapped) {
+  const CollisionWorld::Impl& w = *world.impl_;
+  const std::size_t k = treeIndex(world, shape, obstacle);
+  const std::vector<Frame> T = w.poses(q);
+  const auto& objects = w.queryObjects();
+  const auto [o1, o2] = callbackArguments(*(padded ? objects.padded : objects.plain)[static_cast<std::size_t>(shape)], T[shape],
+                                          (padded ? w.envPaddedObjects : w.envObjects)[k].get(), swapped);
+  CollisionWorld::Impl::CollisionQuery data{&w, &T, padded};
+  const bool stop = CollisionWorld::Impl::collisionCallback(o1, o2, &data);
+  return {data.shape, data.obstacle, data.hit, stop};
+}
+
+DistanceCallbackOutcome WorldInternals::distanceCallback(const CollisionWorld& world, int shape, int obstacle,
+                                                         const VecX& q, bool swapped) {
+  const CollisionWorld::Impl& w = *world.impl_;
+  const std::size_t k = treeIndex(world, shape, obstacle);
+  const std::vector<Frame> T = w.poses(q);
+  const auto [o1, o2] = callbackArguments(*w.queryObjects().plain[static_cast<std::size_t>(shape)], T[shape],
+                                          w.envObjects[k].get(), swapped);
+  DistanceCallbackOutcome out;
+  CollisionWorld::Impl::DistanceQuery data{&w, &T, &out.clearance};
+  out.pruneDistance = inf;
+  out.stop = CollisionWorld::Impl::distanceCallback(o1, o2, &data, out.pruneDistance);
+  out.shape = data.shape;
+  out.obstacle = data.obstacle;
+  return out;
 }
 
 VecX displacementBound(const Robot& robot) {

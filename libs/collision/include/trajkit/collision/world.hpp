@@ -128,6 +128,7 @@ class CollisionWorld {
   void resetCounters() const;
 
  private:
+  friend struct WorldInternals;  ///< test-facing access to the FCL objects (src/world_internals.hpp)
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -117,10 +117,11 @@ TEST(UserData, CallbacksGiveTheSameAnswerInEitherArgumentOrderG9) {
           for (const bool padded : {false, true}) {
             const CollisionCallbackOutcome c12 = WorldInternals::collisionCallback(w, a, b, q, padded, false);
             const CollisionCallbackOutcome c21 = WorldInternals::collisionCallback(w, a, b, q, padded, true);
-            EXPECT_EQ(c12.shape, a) << pair;
-            EXPECT_EQ(c12.obstacle, b) << pair;
-            EXPECT_EQ(c21.shape, a) << pair << " (swapped)";
-            EXPECT_EQ(c21.obstacle, b) << pair << " (swapped)";
+            // ASSERT: a pair taken the wrong way round would index the pair table out of range.
+            ASSERT_EQ(c12.shape, a) << pair;
+            ASSERT_EQ(c12.obstacle, b) << pair;
+            ASSERT_EQ(c21.shape, a) << pair << " (swapped)";
+            ASSERT_EQ(c21.obstacle, b) << pair << " (swapped)";
             EXPECT_EQ(c12.hit, c21.hit) << pair;
             EXPECT_EQ(c12.stop, c12.hit) << pair;  // the traversal stops at the first contact
             EXPECT_EQ(c21.stop, c21.hit) << pair;

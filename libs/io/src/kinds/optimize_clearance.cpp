@@ -14,29 +14,30 @@ namespace trajkit::io {
 using namespace collision;
 
 std::optional<ClearanceSetup> readClearanceSetup(const Value& root, const ProblemContext& context, Robot& robot) {
-  if (!root.has("scene")) {
-    for (const char* key : {"geometry", "clearance"})
-      if (root.has(key)) root.at(key, "").fail(std::string("'") + key + "' needs a `scene: {obstacles: [...]}` to keep a clearance from");
-    return std::nullopt;
-  }
+  const std::optional<Value> c = root.find("collision");
+  if (!c) return std::nullopt;
+  c->allowKeys({"scene", "geometry", "margin", "min_distance", "activation_distance", "max_rounds"});
   ClearanceSetup s;
-  readCollisionGeometry(root, context, robot, s.acm, s.world);
+  readCollisionGeometry(*c, context, robot, s.acm, s.world);
   if (robot.geometry.empty())
-    root.at("robot", "").fail("robot '" + robot.name + "' has no collision geometry (give `geometry: {links: ...}` or use puma_book_cell)");
-  s.scene = readScene(root, context, robot);
-  if (auto c = root.find("clearance")) {
-    c->allowKeys({"margin", "activation_distance", "max_rounds"});
-    if (auto x = c->find("margin")) s.options.margin = x->nonNegative();
-    if (auto x = c->find("activation_distance")) s.options.activationDistance = x->positive();
-    if (auto x = c->find("max_rounds")) {
-      s.options.maxRounds = x->integer();
-      if (s.options.maxRounds < 1) x->fail("expected at least 1 round");
-    }
-    if (s.options.activationDistance < s.options.margin)
-      c->at(c->has("activation_distance") ? "activation_distance" : "margin", "")
-          .fail("expected activation_distance >= margin (a pair within the margin must be constrained)");
+    root.at("robot", "").fail("robot '" + robot.name + "' has no collision geometry (give `collision.geometry: {links: ...}` or use puma_book_cell)");
+  s.scene = readScene(*c, context, robot);
+  // The minimum distance kept to every obstacle and link: spec/80 §S4.5 calls it the margin m.
+  if (c->has("margin") && c->has("min_distance"))
+    c->at("min_distance", "").fail("give the minimum distance once: 'margin' or its synonym 'min_distance'");
+  const char* marginKey = c->has("min_distance") ? "min_distance" : "margin";
+  if (auto x = c->find(marginKey)) s.options.margin = x->nonNegative();
+  if (auto x = c->find("activation_distance")) s.options.activationDistance = x->positive();
+  if (auto x = c->find("max_rounds")) {
+    s.options.maxRounds = x->integer();
+    if (s.options.maxRounds < 1) x->fail("expected at least 1 round");
   }
-  checkAcmNames(root, robot, s.acm);
+  if (s.options.activationDistance < s.options.margin)
+    c->at(c->has("activation_distance") ? "activation_distance" : marginKey, "")
+        .fail(std::string("expected activation_distance >= ") + marginKey + " (a pair within the minimum distance must be constrained)");
+  // Unknown shape names in collision.geometry.self_collision are reported at collision.geometry,
+  // or at robot when the shapes come from the robot file.
+  checkAcmNames(c->has("geometry") ? *c : root, robot, s.acm);
   return s;
 }
 

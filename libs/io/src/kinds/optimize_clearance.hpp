@@ -1,8 +1,8 @@
 #pragma once
-// Clearance constraints of optimize.trajectory (spec/80 §S4.5): the keys `scene:` (and the
-// robot's `geometry:` as plan.collision_free reads them) and `clearance: {margin,
-// activation_distance}`, the solve through collision::optimizeWithClearance and its outputs
-// (result.json `clearance`, clearance.csv, clearance.png).
+// Clearance constraints of optimize.trajectory (spec/80 §S4.5): the section `collision: {scene,
+// geometry, margin (synonym min_distance), activation_distance, max_rounds}` (scene and geometry
+// as plan.collision_free reads them), the solve through collision::optimizeWithClearance and its
+// outputs (result.json `clearance`, clearance.csv, clearance.png).
 #include <memory>
 #include <optional>
 
@@ -18,8 +18,8 @@ struct ClearanceSetup {
   collision::ClearanceOptimizeOptions options;
 };
 
-/// nullopt without `scene:`; `geometry:` or `clearance:` without a scene is a BadInput.
-/// `robot` gains the `geometry:` overrides; it must have collision geometry.
+/// nullopt without `collision:`; inside it `scene:` is required. `robot` gains the
+/// `collision.geometry:` overrides; it must have collision geometry.
 std::optional<ClearanceSetup> readClearanceSetup(const Value& root, const ProblemContext& context, Robot& robot);
 
 /// The world of a clearance setup (robot with geometry, scene, the ACM of §S2.5).

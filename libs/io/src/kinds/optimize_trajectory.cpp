@@ -110,7 +110,7 @@ struct Setup {
   bool write_trajectory = true, write_nodes = true, write_plot = true, write_ipopt_log = false;
   std::string reg_torque = "auto";
   std::vector<std::string> warnings;
-  std::optional<ClearanceSetup> clearance;  ///< `scene:` given: clearance rows (spec/80 §S4.5)
+  std::optional<ClearanceSetup> clearance;  ///< `collision:` given: clearance rows (spec/80 §S4.5)
 };
 
 std::string schemeName(Scheme s) {
@@ -589,7 +589,7 @@ ProblemKind optimizeTrajectoryKind() {
   kind.name = "optimize.trajectory";
   kind.summary = "minimum-time/energy/jerk trajectories by direct collocation over the dynamics (Ipopt)";
   kind.keys = {"robot", "model", "limits", "start", "goal", "vias", "time", "objective", "regularisation",
-               "transcription", "initial_guess", "solver", "output", "geometry", "scene", "clearance"};
+               "transcription", "initial_guess", "solver", "output", "collision"};
   kind.parse = [](const Value& root, const ProblemContext& context) -> Job {
     auto setup = std::make_shared<Setup>(parse(root, context));
     setup->problem.robot = &setup->robot;

@@ -1,9 +1,18 @@
 // spec/70 §O8.1 case C1: Puma 560 minimum time with torque and velocity limits, trapezoidal
 // collocation, ID form with torque variables, ρ_τ = 1e-2 (normalised), L-BFGS, the planner's
 // initial guess with Hollerbach scaling; N = 50, 100, 200; and case C4, the same with the exact
-// Hessian. Reported per run: wall time of the solve (the benchmark time), Ipopt's CPU time,
+// Hessian; C3, C1 with Hermite–Simpson, and C5, C1 in the forward-dynamics form (the other
+// L-BFGS time-objective cases the collocation defaults must keep fast). Reported per run: wall time of the solve (the benchmark time), Ipopt's CPU time,
 // iterations, time per Jacobian evaluation, the optimum T.
 // The answer is checked against §O7 R-M1 first (see the tolerance below): a fast wrong answer fails.
+//
+// C1 before/after the collocation default limited_memory_max_history 2 for time objectives
+// (trajectory_optimizer.cpp), same binary and session, m forced to 6 for "before"; medians of 3,
+// 2026-12-21 on the shared 2-core machine under load ≈ 12 (wall ≈ 3× CPU), so CPU time is the
+// comparable figure:   N      iterations   CPU ms (m = 6 → 2)   wall ms
+//                      50     27 → 30        359 → 313           1284 → 1028
+//                      100    31 → 30        820 → 574           2740 → 1840
+//                      200    33 → 33       1735 → 1216          5745 → 3954
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -38,14 +47,21 @@ CollocationProblem pumaC1(const Robot& robot, int N) {
   return p;
 }
 
-double expectedT(int N) { return N == 50 ? 0.8001954 : N == 100 ? 0.7995960 : 0.7994033; }
+// §O8.1's expected T: C1 (and C4, C5 "as C1"), C3 (N = 50, 100; none given for 200).
+double expectedT(int N, Scheme scheme) {
+  if (scheme == Scheme::HermiteSimpson) return N == 50 ? 0.7994272 : 0.7993415;
+  return N == 50 ? 0.8001954 : N == 100 ? 0.7995960 : 0.7994033;
+}
 
-// `hessian`: Hessian::LimitedMemory (C1) or Hessian::Exact (C4, which may end "acceptable":
+// `hessian`: Hessian::LimitedMemory (C1, C3, C5) or Hessian::Exact (C4, which may end "acceptable":
 // spec/70 §O2.10 measured that for minimum time too; the counter `optimal` says which).
-void pumaMinTime(benchmark::State& state, Hessian hessian) {
+void pumaMinTime(benchmark::State& state, Hessian hessian, Scheme scheme = Scheme::Trapezoidal,
+                 DynamicsForm form = DynamicsForm::Inverse) {
   const int N = static_cast<int>(state.range(0));
   const Robot robot = loadRobot("puma560");
-  const CollocationProblem p = pumaC1(robot, N);
+  CollocationProblem p = pumaC1(robot, N);
+  p.scheme = scheme;
+  p.form = form;
   checkWellPosed(p);
   InitialGuess g = fromPlanner(p, BlendKind::Quartic);
   g = scaleTime(g, hollerbachScale(robot, p.dynamics, g, p.limits));
@@ -63,10 +79,11 @@ void pumaMinTime(benchmark::State& state, Hessian hessian) {
   // (expectedT) differ from trajkit's by up to 6e-5 relative at ρ = 1e-2 (measured), so the
   // check is 1e-3 relative: it catches a wrong optimum, not the model difference.
   const bool converged = summary.status == Status::Optimal || (hessian == Hessian::Exact && summary.status == Status::Acceptable);
-  if (!converged || std::abs(T - expectedT(N)) > 1e-3 * expectedT(N)) {
+  const double expected = expectedT(N, scheme);
+  if (!converged || std::abs(T - expected) > 1e-3 * expected) {
     state.SkipWithError("wrong answer");
     std::fprintf(stderr, "N = %d: status %s, T = %.9f (expected %.7f)\n", N, std::string(name(summary.status)).c_str(), T,
-                 expectedT(N));
+                 expected);
     return;
   }
   state.counters["iterations"] = summary.iterations;
@@ -80,8 +97,14 @@ void pumaMinTime(benchmark::State& state, Hessian hessian) {
 
 void BM_PumaMinTimeC1(benchmark::State& state) { pumaMinTime(state, Hessian::LimitedMemory); }
 void BM_PumaMinTimeC4(benchmark::State& state) { pumaMinTime(state, Hessian::Exact); }
+void BM_PumaMinTimeC3(benchmark::State& state) { pumaMinTime(state, Hessian::LimitedMemory, Scheme::HermiteSimpson); }
+void BM_PumaMinTimeC5(benchmark::State& state) {
+  pumaMinTime(state, Hessian::LimitedMemory, Scheme::Trapezoidal, DynamicsForm::Forward);
+}
 BENCHMARK(BM_PumaMinTimeC1)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_PumaMinTimeC4)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PumaMinTimeC3)->Arg(50)->Arg(100)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PumaMinTimeC5)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

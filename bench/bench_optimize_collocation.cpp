@@ -2,17 +2,20 @@
 // collocation, ID form with torque variables, ρ_τ = 1e-2 (normalised), L-BFGS, the planner's
 // initial guess with Hollerbach scaling; N = 50, 100, 200; and case C4, the same with the exact
 // Hessian; C3, C1 with Hermite–Simpson, and C5, C1 in the forward-dynamics form (the other
-// L-BFGS time-objective cases the collocation defaults must keep fast). Reported per run: wall time of the solve (the benchmark time), Ipopt's CPU time,
-// iterations, time per Jacobian evaluation, the optimum T.
+// L-BFGS time-objective cases the collocation defaults must keep fast). Reported per run: wall
+// time of the solve (the benchmark time), Ipopt's CPU time, iterations, time per Jacobian
+// evaluation, the optimum T.
 // The answer is checked against §O7 R-M1 first (see the tolerance below): a fast wrong answer fails.
 //
-// C1 before/after the collocation default limited_memory_max_history 2 for time objectives
-// (trajectory_optimizer.cpp), same binary and session, m forced to 6 for "before"; medians of 3,
-// 2026-12-21 on the shared 2-core machine under load ≈ 12 (wall ≈ 3× CPU), so CPU time is the
-// comparable figure:   N      iterations   CPU ms (m = 6 → 2)   wall ms
-//                      50     27 → 30        359 → 313           1284 → 1028
-//                      100    31 → 30        820 → 574           2740 → 1840
-//                      200    33 → 33       1735 → 1216          5745 → 3954
+// C1 before/after the collocation defaults for time objectives of trajectory_optimizer.cpp
+// (L-BFGS memory 2, MUMPS compressed ordering), one binary and session, the options forced by a
+// temporary (uncommitted) Ipopt option hook: "before" = main's limited_memory_max_history 6 and
+// mumps_permuting_scaling 0 (no matching, so no compressed ordering), "m = 2" only the latter. Medians of 3, 2026-12-21, on the shared 2-core machine
+// under load ≈ 12 (wall ≈ 3× CPU), so CPU time is the comparable figure:
+//   N     iterations        CPU ms: before / m = 2 / after     wall ms: before / after
+//   50    27 / 30 / 30      380 / 294 / 276                    1335 /  953
+//   100   31 / 30 / 30      860 / 570 / 397                    3162 / 1461
+//   200   33 / 33 / 33     1892 / 1175 / 932                   6178 / 2804
 #include <benchmark/benchmark.h>
 
 #include <cmath>

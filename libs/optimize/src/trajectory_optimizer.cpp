@@ -13,6 +13,7 @@
 #include "trajkit/optimize/collocation_functions.hpp"
 #include "trajkit/optimize/collocation_hessian.hpp"
 #include "clearance_block.hpp"
+#include "mumps_ordering.hpp"
 
 namespace trajkit::optimize {
 
@@ -367,29 +368,36 @@ CollocationResult solveTrajectory(const CollocationProblem& p, const SolverOptio
   // failure, with 30 optimal in 28–35 iterations [measured here].
   if (options.hessian == Hessian::Auto && p.objective.time == 0 && !exact)
     o.limited_memory_max_history = std::max(o.limited_memory_max_history, 30);
-  // With a time term, a short L-BFGS memory: 2 pairs instead of Ipopt's 6 (only when the
-  // memory is the default; a problem file's solver.options.limited_memory_max_history wins).
-  // An iteration's cost is MUMPS: one LDLᵀ factorization (§O8.1 C1, N = 100: 4207 rows, ~7 ms;
-  // the AMF ordering eliminates the zero-diagonal defect rows early and ~1400 pivots are
-  // delayed, so 172k factor entries against the analysis' 90k) and ~1 ms per solve, which is
-  // MUMPS's per-call pass over its tree more than flops (0.7 Mflop). Ipopt's Sherman–Morrison
-  // L-BFGS solver adds 2m solves after every factorization: C1 N = 100 takes 13.3 / 6.8 / 4.9
-  // solves per iteration with m = 6 / 2 / 1, in 31 / 30 / 31 iterations. m = 1 is not robust
-  // (Hermite–Simpson C3 N = 100: 88 iterations, forward form C5 N = 50: 67, against 42 and 56
-  // with m = 2), and with m = 6 C3 N = 100 ended "acceptable" [measured here, 2026-12-21;
-  // times in bench/bench_optimize_collocation.cpp]. No forced iterative refinement
-  // (min_refinement_steps 0) saved 1 solve per iteration but cost C3 10–15 more iterations.
-  // Not with clearance rows (spec/80 §S4): there m = 2 took 352 iterations over the two rounds
-  // of problems/collision/puma_shelf_min_time against 298 with m = 6.
-  if (p.objective.time > 0 && !exact && clearance.numRows() == 0 &&
-      options.limited_memory_max_history == SolverOptions{}.limited_memory_max_history)
+  // With a time term (and no clearance rows), the two changes measured for §O8.1 C1 below; both
+  // only replace defaults, a problem file's solver.options override them.
+  // Cost of an iteration: MUMPS — one LDLᵀ factorization of the KKT system (C1, N = 100: 4207
+  // rows, ~7 ms) and ~1 ms per solve, where Ipopt's Sherman–Morrison L-BFGS solver adds 2m solves
+  // to every factorization. (1) L-BFGS memory m = 2 instead of Ipopt's 6 (only when the memory is
+  // the default): C1 N = 100 takes 13.3 / 6.8 / 4.9 solves per iteration with m = 6 / 2 / 1, in
+  // 31 / 30 / 31 iterations; m = 1 is not robust (Hermite–Simpson C3 N = 100: 88 iterations,
+  // forward form C5 N = 50: 67, against 42 and 56 with m = 2), and with m = 6 C3 N = 100 ended
+  // "acceptable". (2) MUMPS's compressed ordering (mumps_ordering.cpp: mumps_permuting_scaling 5,
+  // the matching, with ICNTL(12) = 2): the usual AMF ordering delays ~1400 pivots of the
+  // zero-diagonal defect rows (172k factor entries, 5.6 Mflop per factorization); compressed:
+  // 535, 135k, 3.0 Mflop, the same C1 iterations, C3 N = 50 / 100 in 29 / 37 instead of 47 / 42.
+  // Not taken: no forced iterative refinement (min_refinement_steps 0: C3 10–15 more iterations),
+  // mumps_pivot_order 3 (SCOTCH: 8 delayed pivots but 238k entries, 48 iterations), the other
+  // Ipopt options of the bench notes [all measured here, 2026-12-21; times in
+  // bench/bench_optimize_collocation.cpp]. With clearance rows (spec/80 §S4) m = 2 took 352
+  // iterations over the two rounds of problems/collision/puma_shelf_min_time against 298.
+  const bool timeDefaults = p.objective.time > 0 && !exact && clearance.numRows() == 0;
+  if (timeDefaults && options.limited_memory_max_history == SolverOptions{}.limited_memory_max_history)
     o.limited_memory_max_history = 2;
+  if (timeDefaults) o.extra.try_emplace("mumps_permuting_scaling", 5);
   // MUMPS without its scaling passes (mumps_permuting_scaling 0, mumps_scaling 0; Ipopt's own
   // gradient-based scaling stays): the collocation KKT systems are well scaled by then, and the
   // scaling took ~25 % of the CPU time of §O8.1 C1 at N = 100 for the same iterates to 1e-9
-  // [measured here]. A problem file's solver.options override it.
+  // [measured here]. A problem file's solver.options override it. (The matching of
+  // mumps_permuting_scaling 5 above is computed once, at the analysis.)
   o.extra.try_emplace("mumps_permuting_scaling", 0);
   o.extra.try_emplace("mumps_scaling", 0);
+  std::optional<CompressedOrderingScope> compressedOrdering;
+  if (timeDefaults) compressedOrdering.emplace();
   CollocationResult r;
   r.summary = solveNlp(nlp, o, progress);
   r.robot = p.robot;

@@ -15,6 +15,7 @@
 
 #include <dlfcn.h>
 
+#include <atomic>
 #include <cstdio>
 #include <cstdlib>
 
@@ -23,10 +24,12 @@
 namespace trajkit::optimize {
 namespace {
 thread_local bool compressed = false;
+std::atomic<long> compressedAnalyses{0};
 }  // namespace
 
 CompressedOrderingScope::CompressedOrderingScope() : previous_(compressed) { compressed = true; }
 CompressedOrderingScope::~CompressedOrderingScope() { compressed = previous_; }
+long CompressedOrderingScope::analyses() { return compressedAnalyses.load(); }
 
 }  // namespace trajkit::optimize
 
@@ -39,6 +42,9 @@ extern "C" void dmumps_c(DMUMPS_STRUC_C* id) {
   }
   constexpr int kJobAnalysis = 1;
   // ICNTL(6) is icntl[5], ICNTL(12) icntl[11] (C arrays from 0).
-  if (id->job == kJobAnalysis && trajkit::optimize::compressed && id->icntl[5] != 0) id->icntl[11] = 2;
+  if (id->job == kJobAnalysis && trajkit::optimize::compressed && id->icntl[5] != 0) {
+    id->icntl[11] = 2;
+    ++trajkit::optimize::compressedAnalyses;
+  }
   next(id);
 }

@@ -15,6 +15,9 @@ class CompressedOrderingScope {
   CompressedOrderingScope(const CompressedOrderingScope&) = delete;
   CompressedOrderingScope& operator=(const CompressedOrderingScope&) = delete;
 
+  /// MUMPS analyses given the compressed ordering so far, in this process (for the tests).
+  static long analyses();
+
  private:
   bool previous_;
 };

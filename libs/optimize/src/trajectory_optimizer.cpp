@@ -380,6 +380,9 @@ CollocationResult solveTrajectory(const CollocationProblem& p, const SolverOptio
   // the matching, with ICNTL(12) = 2): the usual AMF ordering delays ~1400 pivots of the
   // zero-diagonal defect rows (172k factor entries, 5.6 Mflop per factorization); compressed:
   // 535, 135k, 3.0 Mflop, the same C1 iterations, C3 N = 50 / 100 in 29 / 37 instead of 47 / 42.
+  // §O8.1's iteration ranges (straight start, T⁰ = 1, 1.5, 2, 3 s), C1 N = 50 / 100 / 200, before →
+  // after: 32/31/47, 28/30/37, 29/32/37, 33/34/38 → 31/31/56, 28/29/38, 30/32/36, 34/32/38 — the
+  // same except T⁰ = 1 at N = 200 (outside the spec's 35–40 already before), at about half the CPU.
   // Not taken: no forced iterative refinement (min_refinement_steps 0: C3 10–15 more iterations),
   // mumps_pivot_order 3 (SCOTCH: 8 delayed pivots but 238k entries, 48 iterations), the other
   // Ipopt options of the bench notes [all measured here, 2026-12-21; times in

@@ -384,9 +384,9 @@ CollocationResult solveTrajectory(const CollocationProblem& p, const SolverOptio
   // after: 32/31/47, 28/30/37, 29/32/37, 33/34/38 → 31/31/56, 28/29/38, 30/32/36, 34/32/38 — the
   // same except T⁰ = 1 at N = 200 (outside the spec's 35–40 already before), at about half the CPU.
   // Not taken: no forced iterative refinement (min_refinement_steps 0: C3 10–15 more iterations),
-  // mumps_pivot_order 3 (SCOTCH: 8 delayed pivots but 238k entries, 48 iterations), the other
-  // Ipopt options of the bench notes [all measured here, 2026-12-21; times in
-  // bench/bench_optimize_collocation.cpp]. With clearance rows (spec/80 §S4) m = 2 took 352
+  // mumps_pivot_order 3 (SCOTCH: 8 delayed pivots but 238k entries, no faster), mumps_pivtol,
+  // mumps_mem_percent, alpha_for_y, mu_init, mu_oracle, limited_memory_initialization (no gain, or
+  // more iterations) [all measured here, 2026-12-21; times in bench/bench_optimize_collocation.cpp]. With clearance rows (spec/80 §S4) m = 2 took 352
   // iterations over the two rounds of problems/collision/puma_shelf_min_time against 298.
   const bool timeDefaults = p.objective.time > 0 && !exact && clearance.numRows() == 0;
   if (timeDefaults && options.limited_memory_max_history == SolverOptions{}.limited_memory_max_history)

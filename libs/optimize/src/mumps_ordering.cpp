@@ -33,7 +33,9 @@ long CompressedOrderingScope::analyses() { return compressedAnalyses.load(); }
 
 }  // namespace trajkit::optimize
 
-extern "C" void dmumps_c(DMUMPS_STRUC_C* id) {
+// Default visibility: the dynamic linker must see this definition even under -fvisibility=hidden
+// (tests/optimize/test_mumps_ordering.cpp fails when the hook is not reached).
+extern "C" __attribute__((visibility("default"))) void dmumps_c(DMUMPS_STRUC_C* id) {
   using Fn = void (*)(DMUMPS_STRUC_C*);
   static const Fn next = reinterpret_cast<Fn>(dlsym(RTLD_NEXT, "dmumps_c"));
   if (!next) {

@@ -44,6 +44,7 @@ endif()
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(TrajkitDependencies)
 include(TrajkitHelpers)
+include(TrajkitExports)
 
 # Modules in dependency order (DESIGN.md). Each one is libs/<module>/.
 set(TRAJKIT_MODULES core model kinematics dynamics planning control sim optimize collision

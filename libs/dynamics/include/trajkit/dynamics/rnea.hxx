@@ -13,44 +13,41 @@ void rneaKernel(const Robot& robot, const VecXT<S>& q, const VecXT<S>& qd, const
   const int n = robot.dof();
   refreshJointConstants(robot, ws.joint);
   // Forward pass (2.118)–(2.121); ⁰a_0 = −g folds gravity into the accelerations (§5.7).
-  Vec3T<S> wp = Vec3T<S>::Zero(), ep = Vec3T<S>::Zero();
-  Vec3T<S> ap = opt.gravity ? Vec3T<S>((-gravityInK0(robot)).template cast<S>()) : Vec3T<S>::Zero();
+  const V3<S> zero{S(0), S(0), S(0)};
+  V3<S> wp = zero, ep = zero, ap = opt.gravity ? V3<S>::of(-gravityInK0(robot)) : zero;
   for (int i = 0; i < n; ++i) {
     const JointConstants& c = ws.joint[i];
-    Mat3T<S>& R = ws.R[i];
-    Vec3T<S>& ps = ws.ps[i];
-    localTransform(robot.joints[i], c, q[i], R, ps);
-    const Vec3T<S> t = c.t.template cast<S>(), d = c.d.template cast<S>();
-    const Vec3T<S> wr = R.transpose() * wp, er = R.transpose() * ep;  // parent's ω, ε in K_i
-    const Vec3T<S> tq = t * qd[i], dq = d * qd[i];
-    const Vec3T<S> w = wr + tq;
-    const Vec3T<S> e = er + t * qdd[i] + w.cross(tq);
-    ws.a[i] = R.transpose() * ap + er.cross(ps) + wr.cross(wr.cross(ps)) + S(2) * w.cross(dq) -
-              tq.cross(dq) + d * qdd[i];
-    ws.w[i] = w;
-    ws.wd[i] = e;
+    const JointRotation<S> A = localTransform(robot.joints[i], c, q[i], ws.R[i], ws.ps[i]);
+    const V3<S> ps = V3<S>::of(ws.ps[i]);
+    const V3<double> t = V3<double>::of(c.t), d = V3<double>::of(c.d);
+    const V3<S> wr = A.inverse(wp), er = A.inverse(ep);  // parent's ω, ε in K_i
+    const V3<S> tq = t * qd[i], dq = d * qd[i];
+    const V3<S> w = wr + tq;
+    const V3<S> e = er + t * qdd[i] + cross(w, tq);
+    ap = A.inverse(ap) + cross(er, ps) + cross(wr, cross(wr, ps)) + S(2) * cross(w, dq) - cross(tq, dq) +
+         d * qdd[i];
+    ws.a[i] = ap.eigen();
+    ws.w[i] = w.eigen();
+    ws.wd[i] = e.eigen();
     wp = w;
     ep = e;
-    ap = ws.a[i];
   }
   // Backward pass: f_i, n_i exerted on link i by link i−1; τ_i = t·n_i + d·f_i.
-  Vec3T<S> fc = Vec3T<S>::Zero(), nc = Vec3T<S>::Zero();  // child's f, n + rotor moment, in K_{i+1}
+  V3<S> fc = zero, nc = zero;  // child's f, n + rotor moment, in K_{i+1}
   for (int i = n - 1; i >= 0; --i) {
     const JointConstants& c = ws.joint[i];
     const LinkInertia& L = robot.links[i];
-    const Vec3T<S> com = L.com.template cast<S>();
-    const Mat3T<S> Ic = L.inertia.template cast<S>();
-    const Vec3T<S>& w = ws.w[i];
-    const Vec3T<S>& e = ws.wd[i];
-    const Vec3T<S> ac = ws.a[i] + e.cross(com) + w.cross(w.cross(com));  // (B.26)
-    const Vec3T<S> F = S(L.mass) * ac;
-    Vec3T<S> f = F, m = com.cross(F) + Ic * e + w.cross(Ic * w);
+    const V3<double> com = V3<double>::of(L.com);
+    const V3<S> w = V3<S>::of(ws.w[i]), e = V3<S>::of(ws.wd[i]);
+    const V3<S> ac = V3<S>::of(ws.a[i]) + cross(e, com) + cross(w, cross(w, com));  // (B.26)
+    const V3<S> F = L.mass * ac;
+    V3<S> f = F, m = cross(com, F) + mul(L.inertia, e) + cross(w, mul(L.inertia, w));
     if (i + 1 < n) {
-      const Mat3T<S>& Rc = ws.R[i + 1];
-      f += Rc * fc;
-      m += Rc * (nc + ws.ps[i + 1].cross(fc));
+      const JointRotation<S> Ac = JointRotation<S>::stored(robot.joints[i + 1], ws.R[i + 1]);
+      f = f + Ac.apply(fc);
+      m = m + Ac.apply(nc + cross(V3<S>::of(ws.ps[i + 1]), fc));
     }
-    S ti = c.t.template cast<S>().dot(m) + c.d.template cast<S>().dot(f);
+    S ti = dot(V3<double>::of(c.t), m) + dot(V3<double>::of(c.d), f);
     nc = m;
     fc = f;
     if (hasArmature(opt)) {
@@ -59,10 +56,10 @@ void rneaKernel(const Robot& robot, const VecXT<S>& q, const VecXT<S>& qd, const
       //   links before (full): reaction moment K_R ν (q̈_i t_R + ω_{i−1} × t_R q̇_i)   (3.124), (3.125)
       const Actuator& act = robot.actuators[i];
       if (hasRotorCouplings(opt)) {
-        const Vec3T<S> ax = c.axis.template cast<S>();
+        const V3<double> ax = V3<double>::of(c.axis);
         const S JG(act.Jm * act.G);
-        ti += JG * (ax.dot(e) - S(c.kappa) * qdd[i]) + S(act.Jm * act.G * act.G) * qdd[i];
-        nc += JG * (ax * qdd[i] + w.cross(ax) * qd[i]);
+        ti += JG * (dot(ax, e) - S(c.kappa) * qdd[i]) + S(act.Jm * act.G * act.G) * qdd[i];
+        nc = nc + JG * (ax * qdd[i] + cross(w, ax) * qd[i]);
       } else {
         ti += S(act.Jm * act.G * act.G) * qdd[i];
       }

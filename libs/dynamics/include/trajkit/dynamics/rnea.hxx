@@ -24,8 +24,8 @@ void rneaKernel(const Robot& robot, const VecXT<S>& q, const VecXT<S>& qd, const
     const V3<S> tq = t * qd[i], dq = d * qd[i];
     const V3<S> w = wr + tq;
     const V3<S> e = er + t * qdd[i] + cross(w, tq);
-    ap = A.inverse(ap) + cross(er, ps) + cross(wr, cross(wr, ps)) + S(2) * cross(w, dq) - cross(tq, dq) +
-         d * qdd[i];
+    // 2 ω × d q̇ − t q̇ × d q̇ of (2.121) as one cross product
+    ap = A.inverse(ap) + cross(er, ps) + cross(wr, cross(wr, ps)) + cross(S(2) * w - tq, dq) + d * qdd[i];
     ws.a[i] = ap.eigen();
     ws.w[i] = w.eigen();
     ws.wd[i] = e.eigen();

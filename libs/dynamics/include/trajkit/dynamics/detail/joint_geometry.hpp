@@ -2,6 +2,7 @@
 // Internal helpers shared by the dynamics kernels: per-joint constants, the local DH transform
 // split into what depends on q and what does not, argument checks. Not part of the public API.
 #include <cmath>
+#include <cstring>
 #include <string>
 #include <type_traits>
 
@@ -15,13 +16,20 @@
 namespace trajkit::dynamics_detail {
 
 /// Refreshes ws.joint[i] from the DH row if any constant entry changed.   (2.8), (2.9)
+/// The general form's key (origin and axis) compared bit for bit: a −0 for a +0 costs one refresh
+/// too many, never one too few; cheaper than Eigen's coefficient-wise == of 15 numbers.
+inline bool sameGeneralKey(const JointConstants& c, const DHJoint& j) {
+  static_assert(sizeof(Frame) == 12 * sizeof(double) && sizeof(Vec3) == 3 * sizeof(double), "no padding");
+  return std::memcmp(&c.key_origin, &j.origin, sizeof(Frame)) == 0 &&
+         std::memcmp(&c.key_axis, &j.axis, sizeof(Vec3)) == 0;
+}
+
 inline void refreshJointConstants(const Robot& robot, std::vector<JointConstants>& jc) {
   for (int i = 0; i < robot.dof(); ++i) {
     const DHJoint& j = robot.joints[i];
     JointConstants& c = jc[i];
     if (c.valid && c.key_theta == j.theta && c.key_d == j.d && c.key_a == j.a && c.key_alpha == j.alpha &&
-        c.key_variable == j.variable && (!j.general() || (c.key_origin.R == j.origin.R &&
-                                                          c.key_origin.p == j.origin.p && c.key_axis == j.axis)))
+        c.key_variable == j.variable && (!j.general() || sameGeneralKey(c, j)))
       continue;
     c.key_theta = j.theta; c.key_d = j.d; c.key_a = j.a; c.key_alpha = j.alpha; c.key_variable = j.variable;
     c.key_origin = j.origin; c.key_axis = j.axis;

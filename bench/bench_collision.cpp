@@ -144,6 +144,8 @@ TRAJKIT_BENCH_PLAN(shelf, BITstar, 10);
 TRAJKIT_BENCH_PLAN(pillars, BITstar, 10);
 TRAJKIT_BENCH_PLAN(shelf, RRTstar, 10);
 TRAJKIT_BENCH_PLAN(pillars, RRTstar, 10);
+TRAJKIT_BENCH_PLAN(shelf, InformedRRTstar, 10);
+TRAJKIT_BENCH_PLAN(pillars, InformedRRTstar, 10);
 TRAJKIT_BENCH_PLAN(shelf, PRMstar, 10);
 TRAJKIT_BENCH_PLAN(pillars, PRMstar, 10);
 TRAJKIT_BENCH_PLAN(narrow, RRTConnect, 5);

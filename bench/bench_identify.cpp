@@ -2,7 +2,7 @@
 //   regressor     fullRegressor per sample (6 DOF, 78 columns)
 //   wls           WLS (Gautier σ + weighted QR) on 10 s of 200 Hz data (12 000 x 52)
 //   nls           consistent Ceres fit, compressed residuals (mode A) on the same data
-//   nls_rows      the same with one residual per sample and joint (mode B), Huber loss, 100 iterations
+//   nls_rows      the same with one residual per sample and joint (mode B), Huber loss
 //   excitation    excitation design, one start of (up to) 300 iterations at K_g = 200 and 400
 // and, after the timings, the Monte Carlo accuracy of §7.6 (40 runs per level, WLS) printed
 // next to the figures the spec states.
@@ -101,14 +101,13 @@ void BM_Nls10s200Hz(benchmark::State& state) {
   const LinearEstimate wls = estimateWLS(d.Wb, d.y, 6, jointSigmasGautier(d.Wb, d.y, 6), p.base);
   NlsOptions o;
   o.residuals = state.range(0) ? NlsOptions::Residuals::Rows : NlsOptions::Residuals::Compressed;
-  if (state.range(0)) {
-    o.loss = Loss::Huber;
-    o.maxIterations = 100;  // the row mode's tail in the prior directions is long; report where it stops
-  }
+  if (state.range(0)) o.loss = Loss::Huber;
   for (auto _ : state) {
     const NlsResult r = estimateConsistentNLS(p.model, p.base, d.Wb, d.y, wls, o);
     state.counters["iterations"] = r.iterations;
     state.counters["converged"] = r.status == "ok";
+    state.counters["newton"] = r.convexIterations;
+    state.counters["cost"] = r.finalCost;
   }
 }
 BENCHMARK(BM_Nls10s200Hz)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);

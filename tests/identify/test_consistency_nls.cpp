@@ -1,6 +1,8 @@
 // spec/90 §9 E.27–E.31: log-Cholesky map, consistency classes, the Ceres NLS on the 2R.
 #include <gtest/gtest.h>
 
+#include <iomanip>
+
 #include <ceres/jet.h>
 
 #include <Eigen/Eigenvalues>
@@ -144,9 +146,9 @@ TEST(Nls, TwoRCompressedAndRowsAgreeAndReproduceWls) {  // §9 E.28
   const NlsResult B = estimateConsistentNLS(f.model, f.base, f.Wb, f.y, f.wls, b);
   EXPECT_EQ(A2.status, "ok");
   EXPECT_EQ(B.status, "ok");
-  // spec/90 §9 E.28 states 1e-8; measured 2.2e-7: the row mode's cost is O(N), so Ceres' relative
-  // function tolerance stops it earlier (34 against 95 iterations) with the weakly determined
-  // directions less converged.
+  // spec/90 §9 E.28 states 1e-8. Both modes start at the convex optimum (0 LM iterations), so
+  // this checks that Ceres' criterion holds on the rows problem there; ConvexStartAgrees… below
+  // compares against Ceres alone.
   EXPECT_LT((A2.beta - B.beta).cwiseQuotient(A2.beta).cwiseAbs().maxCoeff(), 1e-6);
   std::cout << "[ nls ] 2R mode A: " << A.iterations << " iterations, d2 = " << A.mahalanobisToWls << "; mode B (gamma 1e-2): "
             << B.iterations << " iterations\n";
@@ -204,6 +206,102 @@ TEST(Nls, FrictionBoundsAreActiveWhereWlsIsNegative) {  // §9 E.30
       EXPECT_TRUE(r.atBound[fc2]) << seed;
     }
   }
+}
+
+// The convex start (Newton in the standard parameters, nls.cpp ConvexStage) against Ceres alone
+// from the prior (§6.4.3 "Initial point"): the same optimum of the same cost, without a loss and
+// with Huber (the convex stage minimises the Huber cost itself, convex in p).
+TEST(Nls, ConvexStartAgreesWithCeresFromThePrior2R) {
+  struct Case {
+    const char* name;
+    Fit2R f;
+    Loss loss;
+    double betaTol;
+  };
+  const Case cases[] = {{"none", fit2R(42), Loss::None, 1e-8},
+                        {"huber", fit2R(42, {{0, 50, 7, 4.0}, {1, 50, 29, -1.0}}), Loss::Huber, 1e-7}};
+  for (const Case& c : cases) {
+    NlsOptions o = cadPrior(c.f.model);
+    o.covariance = false;
+    o.loss = c.loss;
+    o.convexStart = false;
+    const NlsResult ceresOnly = estimateConsistentNLS(c.f.model, c.f.base, c.f.Wb, c.f.y, c.f.wls, o);
+    o.convexStart = true;
+    const NlsResult started = estimateConsistentNLS(c.f.model, c.f.base, c.f.Wb, c.f.y, c.f.wls, o);
+    EXPECT_EQ(ceresOnly.status, "ok") << c.name;
+    EXPECT_EQ(started.status, "ok") << c.name;
+    EXPECT_TRUE(started.convexConverged) << c.name;
+    const double dBeta = (started.beta - ceresOnly.beta).cwiseQuotient(ceresOnly.beta).cwiseAbs().maxCoeff();
+    std::cout << "[ nls ] 2R loss " << c.name << ": Ceres from the prior " << ceresOnly.iterations << " iterations, cost "
+              << std::setprecision(15) << ceresOnly.finalCost << "; convex start " << started.convexIterations << " Newton + "
+              << started.iterations << " LM, cost " << started.finalCost << std::setprecision(6) << "; max rel dbeta " << dBeta
+              << ", max |dp| " << (ceresOnly.p - started.p).cwiseAbs().maxCoeff() << "\n";
+    EXPECT_NEAR(started.finalCost, ceresOnly.finalCost, 1e-10 * ceresOnly.finalCost) << c.name;
+    EXPECT_LT(dBeta, c.betaTol) << c.name;
+    if (c.loss == Loss::None) EXPECT_LT((started.p - ceresOnly.p).cwiseAbs().maxCoeff(), 1e-5);
+  }
+}
+
+struct FitPuma {
+  Model model;
+  BaseParameterMap base;
+  MatX Wb;
+  VecX y;
+  LinearEstimate wls;
+};
+
+/// 10 s of 200 Hz PUMA data (§7.6 excitation), torque noise σ, exact q, q̇, q̈: the benchmark's case.
+FitPuma fitPuma(double sigma) {
+  FitPuma f{makeModel(test::robotFile("puma560_ident")), {}, {}, {}, {}};
+  f.base = computeBaseParameters(f.model);
+  const NoiseSpec noise{VecX::Zero(6), VecX::Constant(6, sigma)};
+  const MeasuredData d = simulateMeasurements(f.model, standardFromRobot(f.model), test::excitationPuma(), 200, 1, noise, 42);
+  f.Wb = f.base.reduce(observationMatrix(f.model, d.q, *d.qd, *d.qdd));
+  SampleSet s;
+  s.tau = d.tau;
+  f.y = s.stackedTorque();
+  f.wls = estimateWLS(f.Wb, f.y, 6, jointSigmasGautier(f.Wb, f.y, 6), f.base);
+  return f;
+}
+
+// issue 11: LM from the prior does not converge on the PUMA (links 4–6 near the cone's boundary);
+// with the convex start it does, to a lower cost, and mode B without a loss equals mode A.
+TEST(Nls, PumaConvergesWithTheConvexStart) {
+  const FitPuma f = fitPuma(0.05);
+  NlsOptions o;
+  o.covariance = false;
+  const NlsResult a = estimateConsistentNLS(f.model, f.base, f.Wb, f.y, f.wls, o);
+  EXPECT_EQ(a.status, "ok");
+  EXPECT_TRUE(a.convexConverged);
+  EXPECT_GT(a.mahalanobisToWls, 1e-6);  // the WLS estimate is not realisable at this noise
+  o.convexStart = false;
+  o.maxIterations = 200;
+  const NlsResult lm = estimateConsistentNLS(f.model, f.base, f.Wb, f.y, f.wls, o);
+  EXPECT_EQ(lm.status, "max_iter");
+  EXPECT_GT(lm.finalCost, a.finalCost + 0.1);
+  o.convexStart = true;
+  o.residuals = NlsOptions::Residuals::Rows;
+  const NlsResult b = estimateConsistentNLS(f.model, f.base, f.Wb, f.y, f.wls, o);
+  // Both modes start at the same convex optimum; the check is that Ceres' own criterion on the
+  // rows problem holds there too (status ok), so mode B reports the same β.
+  EXPECT_EQ(b.status, "ok");
+  std::cout << "[ nls ] PUMA mode A: " << a.convexIterations << " Newton + " << a.iterations << " LM iterations, cost "
+            << std::setprecision(12) << a.finalCost << ", d2 " << a.mahalanobisToWls << "; LM from the prior: cost "
+            << lm.finalCost << " after 200; mode B vs A max rel dbeta "
+            << (b.beta - a.beta).cwiseQuotient(a.beta).cwiseAbs().maxCoeff() << std::setprecision(6) << "\n";
+  EXPECT_LT((b.beta - a.beta).cwiseQuotient(a.beta).cwiseAbs().maxCoeff(), 1e-8);
+  for (const LinkConsistency& l : a.consistency.links) EXPECT_EQ(l.cls, ConsistencyClass::Full) << l.link;
+}
+
+// At low noise the WLS estimate is realisable: the consistent fit reproduces it (§6.4.6).
+TEST(Nls, PumaReproducesARealisableWlsEstimate) {
+  const FitPuma f = fitPuma(0.0005);
+  NlsOptions o;
+  o.covariance = false;
+  const NlsResult a = estimateConsistentNLS(f.model, f.base, f.Wb, f.y, f.wls, o);
+  EXPECT_EQ(a.status, "ok");
+  EXPECT_TRUE(a.wlsRealisable) << a.mahalanobisToWls;
+  std::cout << "[ nls ] PUMA sigma 5e-4: d2 " << a.mahalanobisToWls << ", " << a.convexIterations << " Newton iterations\n";
 }
 
 }  // namespace

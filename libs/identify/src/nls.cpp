@@ -3,8 +3,11 @@
 
 #include <ceres/ceres.h>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/QR>
+#include <Eigen/Cholesky>
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -118,16 +121,180 @@ struct RowResidual {
   }
 };
 
-/// r = √γ (θ − θ_prior)
+/// The prior of link s (§6.4.3, replaced; see nls.hpp): ½‖r‖² = γ D(J_s ‖ J_s^prior), the log-det
+/// (Bregman) divergence D(J‖J₀) = tr(J₀⁻¹J) − ln det(J₀⁻¹J) − 4 (Lee, Wensing & Park 2020).
+/// With J = UUᵀ, J₀ = U₀U₀ᵀ (both upper triangular) and V = U₀⁻¹U (upper triangular),
+/// D = Σ_{i<j} V_ij² + Σ_i (V_ii² − 1 − 2 ln V_ii): ten residuals, each smooth in θ.
 struct PriorResidual {
-  Vec10 prior;
-  double sqrtGamma;
+  Eigen::Matrix4d U0inv;  ///< U₀⁻¹ of the prior
+  Eigen::Vector4d lnU0;   ///< ln of U₀'s diagonal
+  double scale;           ///< √(2γ)
+  /// u·√q(u) = sign(v − 1)·√(v² − 1 − 2 ln v), u = v − 1; series for small u (q(0) = 2).
+  template <class T>
+  static T diagonalTerm(const T& v, const T& lnv) {
+    const T u = v - T(1);
+    using std::abs;
+    using std::sqrt;
+    if (abs(u) < 1e-3) return u * sqrt(T(2) + u * (T(-2.0 / 3) + u * (T(0.5) + u * (T(-0.4) + u * T(1.0 / 3)))));
+    return u * sqrt((v * v - T(1) - T(2) * lnv) / (u * u));
+  }
   template <class T>
   bool operator()(const T* th, T* r) const {
-    for (int k = 0; k < 10; ++k) r[k] = T(sqrtGamma) * (th[k] - T(prior[k]));
+    using std::exp;
+    const T ea = exp(th[0]);
+    Eigen::Matrix<T, 4, 4> U = Eigen::Matrix<T, 4, 4>::Zero();
+    U(0, 0) = ea * exp(th[1]), U(1, 1) = ea * exp(th[2]), U(2, 2) = ea * exp(th[3]), U(3, 3) = ea;
+    U(0, 1) = ea * th[4], U(1, 2) = ea * th[5], U(0, 2) = ea * th[6];
+    U(0, 3) = ea * th[7], U(1, 3) = ea * th[8], U(2, 3) = ea * th[9];
+    const Eigen::Matrix<T, 4, 4> V = U0inv.cast<T>() * U;
+    const T lnU[4] = {th[0] + th[1], th[0] + th[2], th[0] + th[3], th[0]};
+    for (int i = 0; i < 4; ++i) r[i] = T(scale) * diagonalTerm(V(i, i), lnU[i] - T(lnU0[i]));
+    r[4] = T(scale) * V(0, 1), r[5] = T(scale) * V(0, 2), r[6] = T(scale) * V(0, 3);
+    r[7] = T(scale) * V(1, 2), r[8] = T(scale) * V(1, 3), r[9] = T(scale) * V(2, 3);
     return true;
   }
 };
+
+PriorResidual makePriorResidual(const Vec10& thetaPrior, double gamma) {
+  Eigen::Matrix4d U0 = Eigen::Matrix4d::Zero();
+  const double ea = std::exp(thetaPrior[0]);
+  U0(0, 0) = ea * std::exp(thetaPrior[1]), U0(1, 1) = ea * std::exp(thetaPrior[2]), U0(2, 2) = ea * std::exp(thetaPrior[3]);
+  U0(3, 3) = ea;
+  U0(0, 1) = ea * thetaPrior[4], U0(1, 2) = ea * thetaPrior[5], U0(0, 2) = ea * thetaPrior[6];
+  U0(0, 3) = ea * thetaPrior[7], U0(1, 3) = ea * thetaPrior[8], U0(2, 3) = ea * thetaPrior[9];
+  PriorResidual pr;
+  pr.U0inv = U0.triangularView<Eigen::Upper>().solve(Eigen::Matrix4d::Identity());
+  pr.lnU0 << thetaPrior[0] + thetaPrior[1], thetaPrior[0] + thetaPrior[2], thetaPrior[0] + thetaPrior[3], thetaPrior[0];
+  pr.scale = std::sqrt(2 * gamma);
+  return pr;
+}
+
+/// The same cost as the Ceres problem (mode A, no bounds) written in the standard parameters p,
+/// Φ(p) = ½‖A p − b‖² + γ Σ_s D(J_s(p) ‖ J_s^prior): a convex quadratic plus convex log-det terms
+/// on the open cone J_s ≻ 0. Damped Newton with the exact Hessian, the step halved until every
+/// J_s stays positive definite and Armijo holds (Boyd & Vandenberghe §9.5); stops when the
+/// Newton decrement δ² = −gᵀΔ falls below 1e-15 Φ. In θ the same cost is a curved valley (LM
+/// with the Gauss–Newton Hessian crawls along it); in p there is no valley.
+/// Data term of the convex stage in p: ½‖A p − b‖² (huber = 0), or Σ_i ½ρ(r_i²) with Ceres'
+/// HuberLoss(a) on r = A p − b, a = huber (convex too: ½ρ(r²) = a|r| − a²/2 outside |r| ≤ a).
+struct DataTerm {
+  MatX A;
+  VecX b;
+  double huber = 0;
+  MatX AtA;  ///< AᵀA, quadratic case only
+  double value(const VecX& p) const {
+    const VecX r = A * p - b;
+    if (huber <= 0) return 0.5 * r.squaredNorm();
+    double f = 0;
+    for (Eigen::Index i = 0; i < r.size(); ++i)
+      f += std::abs(r[i]) <= huber ? 0.5 * r[i] * r[i] : huber * std::abs(r[i]) - 0.5 * huber * huber;
+    return f;
+  }
+  void gradientHessian(const VecX& p, VecX& g, MatX& H) const {
+    VecX r = A * p - b;
+    if (huber <= 0) {
+      g = A.transpose() * r;
+      H = AtA;
+      return;
+    }
+    VecX inlier(r.size());
+    for (Eigen::Index i = 0; i < r.size(); ++i) {
+      inlier[i] = std::abs(r[i]) <= huber;
+      r[i] = std::clamp(r[i], -huber, huber);
+    }
+    g = A.transpose() * r;
+    H = A.transpose() * inlier.asDiagonal() * A;
+  }
+};
+
+struct ConvexStage {
+  VecX p;
+  int iterations = 0;
+  double decrement2 = 0;
+  bool converged = false;
+};
+
+ConvexStage newtonAtGamma(const DataTerm& data, int n, const std::vector<Vec10>& priorLinks, double gamma, VecX p,
+                          double tolerance, int maxIterations) {
+  const int P = static_cast<int>(p.size());
+  std::array<Eigen::Matrix4d, 10> E;
+  for (int k = 0; k < 10; ++k) E[k] = pseudoInertia(Vec10::Unit(k));
+  std::vector<Eigen::Matrix4d> J0inv(n);
+  std::vector<double> logDetJ0(n);
+  for (int s = 0; s < n; ++s) {
+    const Eigen::LLT<Eigen::Matrix4d> llt(pseudoInertia(priorLinks[s]));
+    J0inv[s] = llt.solve(Eigen::Matrix4d::Identity());
+    logDetJ0[s] = 2 * llt.matrixL().toDenseMatrix().diagonal().array().log().sum();
+  }
+  // Φ(p), +∞ outside the cone.
+  auto phi = [&](const VecX& q) {
+    double f = data.value(q);
+    for (int s = 0; s < n; ++s) {
+      const Eigen::LLT<Eigen::Matrix4d> llt(pseudoInertia(q.segment<10>(10 * s)));
+      if (llt.info() != Eigen::Success || !(llt.matrixL().toDenseMatrix().diagonal().minCoeff() > 0))
+        return std::numeric_limits<double>::infinity();
+      const double logDet = 2 * llt.matrixL().toDenseMatrix().diagonal().array().log().sum();
+      f += gamma * ((J0inv[s] * pseudoInertia(q.segment<10>(10 * s))).trace() - (logDet - logDetJ0[s]) - 4);
+    }
+    return f;
+  };
+  ConvexStage st;
+  double f = phi(p);
+  for (; st.iterations < maxIterations; ++st.iterations) {
+    VecX g;
+    MatX H;
+    data.gradientHessian(p, g, H);
+    for (int s = 0; s < n; ++s) {
+      const Eigen::Matrix4d Jinv = pseudoInertia(p.segment<10>(10 * s)).inverse();
+      std::array<Eigen::Matrix4d, 10> JE;
+      for (int k = 0; k < 10; ++k) {
+        JE[k] = Jinv * E[k];
+        g[10 * s + k] += gamma * ((J0inv[s] - Jinv) * E[k]).trace();
+      }
+      for (int k = 0; k < 10; ++k)
+        for (int l = 0; l < 10; ++l) H(10 * s + k, 10 * s + l) += gamma * (JE[k] * JE[l]).trace();
+    }
+    // Δ = −H⁺g on the Jacobi-scaled Hessian S H S (S = diag(H)^{-1/2}: the parameters span ten
+    // decades, and near the cone's boundary so do the log-det curvatures); the pseudo-inverse
+    // only matters for directions no term fixes (none in a full model).
+    const VecX S = H.diagonal().cwiseMax(std::numeric_limits<double>::min()).cwiseSqrt().cwiseInverse();
+    const Eigen::SelfAdjointEigenSolver<MatX> es(S.asDiagonal() * H * S.asDiagonal());
+    const VecX lam = es.eigenvalues();
+    const double floor = 1e-15 * lam.cwiseAbs().maxCoeff();
+    const VecX vg = es.eigenvectors().transpose() * S.cwiseProduct(g);
+    VecX d = VecX::Zero(P);
+    for (int i = 0; i < P; ++i)
+      if (lam[i] > floor) d -= (vg[i] / lam[i]) * es.eigenvectors().col(i);
+    d = S.cwiseProduct(d);
+    st.decrement2 = -g.dot(d);
+    if (st.decrement2 <= tolerance * std::max(1.0, f)) {
+      st.converged = true;
+      break;
+    }
+    double t = 1, fn = phi(p + d);
+    while (!(fn <= f - 0.25 * t * st.decrement2) && t > 1e-12) t *= 0.5, fn = phi(p + t * d);
+    if (!(fn < f)) break;  // no decrease left at this precision: stop, not converged
+    p += t * d;
+    f = fn;
+  }
+  st.p = p;
+  return st;
+}
+
+/// Continuation in γ (an interior-point path): at γ·10⁸ the optimum is next to the prior; each
+/// tenfold decrease starts Newton near the next optimum, inside its quadratic region, instead of
+/// the damped phase (whose decrease per step is only O(γ): thousands of steps at γ = 1e-4).
+ConvexStage convexStage(const DataTerm& data, int n, const std::vector<Vec10>& priorLinks, double gamma, VecX p) {
+  int total = 0;
+  for (double g = gamma * 1e8; g > gamma * 1.5; g *= 0.1) {
+    const ConvexStage st = newtonAtGamma(data, n, priorLinks, g, p, 1e-10, 50);
+    p = st.p;
+    total += st.iterations;
+  }
+  ConvexStage st = newtonAtGamma(data, n, priorLinks, gamma, p, 1e-15, 100);
+  st.iterations += total;
+  return st;
+}
 
 const char* terminationName(ceres::TerminationType t) { return ceres::TerminationTypeToString(t); }
 
@@ -188,6 +355,44 @@ NlsResult estimateConsistentNLS(const Model& model, const BaseParameterMap& base
     for (std::size_t k = 0; k < x[b].size(); ++k)
       if (bounded(b, static_cast<int>(k))) x[b][k] = std::max(0.0, x[b][k]);
 
+  // Mode A's compressed data term (thin QR of the whitened base regressor), also the data term
+  // of the convex stage in both modes.
+  VecX w(n * N);
+  for (int k = 0; k < N; ++k)
+    for (int j = 0; j < n; ++j) w[n * k + j] = 1.0 / wls.sigmaJoint[j];
+  const MatX R = Eigen::HouseholderQR<MatX>(w.asDiagonal() * Wb).matrixQR().topRows(Pb).triangularView<Eigen::Upper>();
+  ConvexStage convex;
+  if (options.convexStart) {
+    // Start Ceres at the optimum of the same cost without bounds (and, but for Huber, without
+    // the loss); see ConvexStage.
+    VecX p0 = VecX::Zero(P);
+    std::vector<Vec10> priorLinks(n);
+    for (int s = 0; s < n; ++s) priorLinks[s] = logCholeskyToStandard(thetaPrior[s]);
+    for (int s = 0; s < n; ++s) p0.segment<10>(10 * s) = priorLinks[s];
+    for (int b = n; b < L.blocks(); ++b)
+      for (std::size_t k = 0; k < x[b].size(); ++k) p0[L.blockIndex[b][k]] = x[b][k];
+    DataTerm data;
+    if (rows && options.loss == Loss::Huber && !options.perSample) {
+      data.A = w.asDiagonal() * (Wb * base.Pbeta);
+      data.b = w.asDiagonal() * y;
+      data.huber = options.lossScale > 0 ? options.lossScale : 1.345;
+    } else {
+      data.A = R * base.Pbeta;
+      data.b = R * wls.beta;
+      data.AtA = data.A.transpose() * data.A;
+    }
+    convex = convexStage(data, n, priorLinks, options.gamma, p0);
+    for (int s = 0; s < n; ++s) {
+      const Vec10 th = standardToLogCholesky(convex.p.segment<10>(10 * s));
+      x[s].assign(th.data(), th.data() + 10);
+    }
+    for (int b = n; b < L.blocks(); ++b)
+      for (std::size_t k = 0; k < x[b].size(); ++k) {
+        const double v = convex.p[L.blockIndex[b][k]];
+        x[b][k] = bounded(b, static_cast<int>(k)) ? std::max(0.0, v) : v;
+      }
+  }
+
   ceres::Problem problem;
   for (int b = 0; b < L.blocks(); ++b) problem.AddParameterBlock(x[b].data(), static_cast<int>(x[b].size()));
   std::vector<int> all(L.blocks());
@@ -199,12 +404,6 @@ NlsResult estimateConsistentNLS(const Model& model, const BaseParameterMap& base
   };
   double dataDof = static_cast<double>(n * N - Pb);
   if (!rows) {
-    // Mode A: thin QR of the whitened base regressor.
-    VecX w(n * N);
-    for (int k = 0; k < N; ++k)
-      for (int j = 0; j < n; ++j) w[n * k + j] = 1.0 / wls.sigmaJoint[j];
-    Eigen::HouseholderQR<MatX> qr(w.asDiagonal() * Wb);
-    const MatX R = qr.matrixQR().topRows(Pb).triangularView<Eigen::Upper>();
     auto* f = new BaseResidual{&L, all, R * base.Pbeta, R * wls.beta};
     auto* cost = new ceres::DynamicAutoDiffCostFunction<BaseResidual, 10>(f);
     for (int b : all) cost->AddParameterBlock(static_cast<int>(x[b].size()));
@@ -259,10 +458,10 @@ NlsResult estimateConsistentNLS(const Model& model, const BaseParameterMap& base
       }
     }
   }
-  const double sqrtGamma = std::sqrt(options.gamma);
   for (int s = 0; s < n; ++s)
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PriorResidual, 10, 10>(new PriorResidual{thetaPrior[s], sqrtGamma}),
-                             nullptr, x[s].data());
+    problem.AddResidualBlock(
+        new ceres::AutoDiffCostFunction<PriorResidual, 10, 10>(new PriorResidual(makePriorResidual(thetaPrior[s], options.gamma))),
+        nullptr, x[s].data());
   for (int b = n; b < L.blocks(); ++b)
     for (std::size_t k = 0; k < x[b].size(); ++k)
       if (bounded(b, static_cast<int>(k))) problem.SetParameterLowerBound(x[b].data(), static_cast<int>(k), 0.0);
@@ -283,6 +482,8 @@ NlsResult estimateConsistentNLS(const Model& model, const BaseParameterMap& base
 
   NlsResult r;
   r.residuals = rows ? "rows" : "compressed";
+  r.convexIterations = convex.iterations;
+  r.convexConverged = convex.converged;
   r.termination = terminationName(summary.termination_type);
   r.iterations = static_cast<int>(summary.iterations.size()) - 1;
   r.initialCost = summary.initial_cost;
@@ -358,7 +559,11 @@ NlsResult estimateConsistentNLS(const Model& model, const BaseParameterMap& base
     r.covBeta = base.Pbeta * r.covP * base.Pbeta.transpose();
     if (options.scaleCovariance) {
       double dataCost = r.finalCost;
-      for (int s = 0; s < n; ++s) dataCost -= 0.5 * options.gamma * (r.theta[s] - thetaPrior[s]).squaredNorm();
+      for (int s = 0; s < n; ++s) {
+        double rp[10];
+        makePriorResidual(thetaPrior[s], options.gamma)(r.theta[s].data(), rp);
+        dataCost -= 0.5 * Eigen::Map<const Vec10>(rp).squaredNorm();
+      }
       const double s2 = 2 * dataCost / std::max(dataDof, 1.0);
       r.covBeta *= s2;
       r.covP *= s2;

@@ -1,8 +1,10 @@
 #pragma once
 // Physically consistent nonlinear least squares with Ceres (spec/90 §6.4): link parameters in
 // log-Cholesky coordinates (every value is fully consistent), rotor inertia and friction bounded
-// below by 0, optional robust losses, a prior on θ for the unidentifiable directions, and the
-// covariance propagated to the base parameters. Ceres stays inside src/nls.cpp.
+// below by 0, optional robust losses, a prior for the unidentifiable directions (the log-det
+// divergence of each link's pseudo-inertia from the prior's, convex in the standard parameters,
+// instead of §6.4.3's γ‖θ − θ_prior‖²), a convex Newton start, and the covariance propagated to
+// the base parameters. Ceres stays inside src/nls.cpp.
 #include <optional>
 #include <string>
 #include <vector>
@@ -22,13 +24,17 @@ struct NlsOptions {
   Loss loss = Loss::None;
   double lossScale = 0;    ///< 0: 1.345 (Huber), 2.3849 (Cauchy), whitened units
   bool perSample = false;  ///< robust_unit: sample (one block of n residuals per sample)
-  double gamma = 1e-4;     ///< prior weight γ
+  double gamma = 1e-4;     ///< prior weight γ: cost γ·D(J_s ‖ J_s^prior) per link (nls.cpp PriorResidual)
   std::optional<VecX> prior;  ///< standard p; default standardFromRobot(model)
-  /// LM iterations. Default 1000 rather than spec/90's 200: the directions fixed only by the
-  /// prior (weight γ) converge slowly; the 2R reference case needs about 400 at γ = 1e-4
-  /// (0.2 s) and about 100 at γ = 1e-2.
+  /// LM iterations. Default 1000 rather than spec/90's 200: without the convex start the
+  /// directions fixed only by the prior (weight γ) converge slowly (2R at γ = 1e-4: 171
+  /// iterations from the prior; 0 from the convex start).
   int maxIterations = 1000;
   int numThreads = 1;
+  /// Start Ceres at the optimum of the same cost (mode A data term, no bounds, no loss) found by
+  /// damped Newton in the standard parameters, where the cost is convex (nls.cpp ConvexStage);
+  /// false: start at the prior (§6.4.3 "Initial point").
+  bool convexStart = true;
   bool covariance = true;
   bool scaleCovariance = false;
 };
@@ -38,6 +44,8 @@ struct NlsResult {
   std::string termination;  ///< Ceres termination type
   std::string residuals;    ///< compressed | rows
   int iterations = 0;
+  int convexIterations = 0;     ///< Newton iterations of the convex start (0 without it)
+  bool convexConverged = false;  ///< its Newton decrement met the tolerance
   double initialCost = 0, finalCost = 0, timeSeconds = 0;
   VecX p;         ///< standard parameters
   VecX beta;      ///< P_β p

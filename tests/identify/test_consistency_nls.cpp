@@ -110,19 +110,26 @@ struct Fit2R {
   LinearEstimate wls;
 };
 
-Fit2R fit2R(std::uint64_t seed, const std::vector<Outlier>& outliers = {}, const VecX* pOverride = nullptr) {
-  Fit2R f{makeModel(test::robotFile("planar2r_ident")), {}, {}, {}, {}, {}, {}};
-  f.base = computeBaseParameters(f.model);
-  f.pTrue = pOverride ? *pOverride : standardFromRobot(f.model);
+/// Simulated data of `model` with parameters pTrue on excitation e (rate Hz, one period), the
+/// stacked torques and the WLS estimate.
+Fit2R simulateFit(const Model& model, const VecX& pTrue, const FourierExcitation& e, double rate, const NoiseSpec& noise,
+                  std::uint64_t seed, const std::vector<Outlier>& outliers = {}) {
+  Fit2R f{model, computeBaseParameters(model), pTrue, {}, {}, {}, {}};
   f.betaTrue = f.base.toBase(f.pTrue);
-  const NoiseSpec noise{VecX::Zero(2), (VecX(2) << 0.2, 0.05).finished()};
-  const MeasuredData d = simulateMeasurements(f.model, f.pTrue, test::excitation2R(), 100, 1, noise, seed, outliers);
+  const MeasuredData d = simulateMeasurements(f.model, f.pTrue, e, rate, 1, noise, seed, outliers);
   f.Wb = f.base.reduce(observationMatrix(f.model, d.q, *d.qd, *d.qdd));
   SampleSet s;
   s.tau = d.tau;
   f.y = s.stackedTorque();
-  f.wls = estimateWLS(f.Wb, f.y, 2, jointSigmasGautier(f.Wb, f.y, 2), f.base);
+  const int n = model.n;
+  f.wls = estimateWLS(f.Wb, f.y, n, jointSigmasGautier(f.Wb, f.y, n), f.base);
   return f;
+}
+
+Fit2R fit2R(std::uint64_t seed, const std::vector<Outlier>& outliers = {}, const VecX* pOverride = nullptr) {
+  const Model m = makeModel(test::robotFile("planar2r_ident"));
+  const NoiseSpec noise{VecX::Zero(2), (VecX(2) << 0.2, 0.05).finished()};
+  return simulateFit(m, pOverride ? *pOverride : standardFromRobot(m), test::excitation2R(), 100, noise, seed, outliers);
 }
 
 NlsOptions cadPrior(const Model& m) {
@@ -242,32 +249,16 @@ TEST(Nls, ConvexStartAgreesWithCeresFromThePrior2R) {
   }
 }
 
-struct FitPuma {
-  Model model;
-  BaseParameterMap base;
-  MatX Wb;
-  VecX y;
-  LinearEstimate wls;
-};
-
 /// 10 s of 200 Hz PUMA data (§7.6 excitation), torque noise σ, exact q, q̇, q̈: the benchmark's case.
-FitPuma fitPuma(double sigma) {
-  FitPuma f{makeModel(test::robotFile("puma560_ident")), {}, {}, {}, {}};
-  f.base = computeBaseParameters(f.model);
-  const NoiseSpec noise{VecX::Zero(6), VecX::Constant(6, sigma)};
-  const MeasuredData d = simulateMeasurements(f.model, standardFromRobot(f.model), test::excitationPuma(), 200, 1, noise, 42);
-  f.Wb = f.base.reduce(observationMatrix(f.model, d.q, *d.qd, *d.qdd));
-  SampleSet s;
-  s.tau = d.tau;
-  f.y = s.stackedTorque();
-  f.wls = estimateWLS(f.Wb, f.y, 6, jointSigmasGautier(f.Wb, f.y, 6), f.base);
-  return f;
+Fit2R fitPuma(double sigma) {
+  const Model m = makeModel(test::robotFile("puma560_ident"));
+  return simulateFit(m, standardFromRobot(m), test::excitationPuma(), 200, {VecX::Zero(6), VecX::Constant(6, sigma)}, 42);
 }
 
 // issue 11: LM from the prior does not converge on the PUMA (links 4–6 near the cone's boundary);
 // with the convex start it does, to a lower cost, and mode B without a loss equals mode A.
 TEST(Nls, PumaConvergesWithTheConvexStart) {
-  const FitPuma f = fitPuma(0.05);
+  const Fit2R f = fitPuma(0.05);
   NlsOptions o;
   o.covariance = false;
   const NlsResult a = estimateConsistentNLS(f.model, f.base, f.Wb, f.y, f.wls, o);
@@ -295,7 +286,7 @@ TEST(Nls, PumaConvergesWithTheConvexStart) {
 
 // At low noise the WLS estimate is realisable: the consistent fit reproduces it (§6.4.6).
 TEST(Nls, PumaReproducesARealisableWlsEstimate) {
-  const FitPuma f = fitPuma(0.0005);
+  const Fit2R f = fitPuma(0.0005);
   NlsOptions o;
   o.covariance = false;
   const NlsResult a = estimateConsistentNLS(f.model, f.base, f.Wb, f.y, f.wls, o);

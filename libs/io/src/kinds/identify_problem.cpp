@@ -742,7 +742,8 @@ void solve(const Spec& spec, Output& out) {
                           {"loss", lossName(p.nls.loss)}, {"gamma", p.nls.gamma}, {"beta", vec(nls->beta)}, {"sd", vec(nls->sdBeta)},
                           {"at_bound", atBound}, {"mahalanobis_to_wls", nls->mahalanobisToWls},
                           {"wls_realisable", nls->wlsRealisable}, {"links", links}, {"actuators", acts},
-                          {"consistency", consistencyJson(nls->consistency)}};
+                          {"consistency", consistencyJson(nls->consistency)},
+                          {"convex_start", {{"newton_iterations", nls->convexIterations}, {"converged", nls->convexConverged}}}};
       if (nls->status != "ok") {
         res["status"] = "max_iter";
         warnings.push_back("nls: Ceres stopped at its iteration limit (" + nls->termination + "); the result is usable but not converged");

@@ -102,6 +102,7 @@ void BM_Nls10s200Hz(benchmark::State& state) {
   NlsOptions o;
   o.residuals = state.range(0) ? NlsOptions::Residuals::Rows : NlsOptions::Residuals::Compressed;
   if (state.range(0)) o.loss = Loss::Huber;
+  o.numThreads = static_cast<int>(state.range(1));
   for (auto _ : state) {
     const NlsResult r = estimateConsistentNLS(p.model, p.base, d.Wb, d.y, wls, o);
     state.counters["iterations"] = r.iterations;
@@ -110,7 +111,8 @@ void BM_Nls10s200Hz(benchmark::State& state) {
     state.counters["cost"] = r.finalCost;
   }
 }
-BENCHMARK(BM_Nls10s200Hz)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
+// Args: mode (0 = A, 1 = B with Huber), Ceres threads
+BENCHMARK(BM_Nls10s200Hz)->Args({0, 1})->Args({1, 1})->Args({1, 2})->Unit(benchmark::kMillisecond)->Iterations(1);
 
 void BM_ExcitationOneStart(benchmark::State& state) {
   const Puma& p = puma();

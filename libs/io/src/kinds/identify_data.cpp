@@ -3,11 +3,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <optional>
 
 #include "trajkit/core/parse_number.hpp"
+#include "trajkit/io/limits.hpp"
 
 namespace trajkit::io {
 namespace {
@@ -228,7 +230,17 @@ identify::MeasuredData readMeasuredCsv(const std::filesystem::path& path, const 
     for (int k = 1; k < N; ++k) dts[k - 1] = d.t[k] - d.t[k - 1];
     std::nth_element(dts.begin(), dts.begin() + dts.size() / 2, dts.end());
     const double dt = dts[dts.size() / 2];
-    const int M = static_cast<int>(std::floor((d.t[N - 1] - d.t[0]) / dt + 1e-9)) + 1;
+    // A few very short steps or a long gap make the grid of the median step huge (t = 0, 1e-6,
+    // 2e-6, 1e3 would need 10⁹ samples, 1e15 overflows int): refused before any allocation
+    // (kept in tests/fuzz/corpus/csv/resample_*; README, "Resource limits").
+    const double samples = std::floor((d.t[N - 1] - d.t[0]) / dt + 1e-9) + 1;
+    if (!(samples <= limits::kMaxOutputSamples)) {
+      char text[160];
+      std::snprintf(text, sizeof text, "resampling onto the median step dt = %.3g s would need %.3g samples; the limit is %.3g", dt,
+                    samples, limits::kMaxOutputSamples);
+      fail(0, 0, std::string(text) + " (the time column has a long gap or a few very short steps)");
+    }
+    const int M = static_cast<int>(samples);
     identify::MeasuredData r = d;
     r.t.resize(M);
     auto resample = [&](const MatX& x) {

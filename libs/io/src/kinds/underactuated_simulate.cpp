@@ -1,5 +1,6 @@
 // underactuated.simulate: the free-floating space robot (spec/60) under an open-loop input or a
 // controller (PFL, underactuated Wen–Bayard, task-space decoupling, Laplace servo + PD).
+#include <cmath>
 #include <memory>
 #include <sstream>
 
@@ -7,6 +8,7 @@
 #include "kinds.hpp"
 #include "trajkit/core/error.hpp"
 #include "trajkit/io/floating_base_file.hpp"
+#include "trajkit/io/limits.hpp"
 #include "trajkit/underactuated/laplace_servo.hpp"
 #include "trajkit/underactuated/simulate.hpp"
 
@@ -180,10 +182,17 @@ ProblemKind underactuatedSimulateKind() {
     const Vec3d qd0 = initial.has("qd") ? Vec3d(initial.at("qd", "").angles(3)) : Vec3d::Zero();
     SpaceSimulationOptions options;
     options.duration = root.at("duration", "the simulated time in s").positive();
-    options.steps = root.has("steps") ? root.at("steps", "").integer() : static_cast<int>(std::ceil(options.duration / 1e-3));
+    // Bounded before the cast (duration: 1e308 made the default step count overflow int).
+    const double steps = root.has("steps") ? root.at("steps", "").integer() : std::ceil(options.duration / 1e-3);
+    const SourceLocation stepsWhere = root.at(root.has("steps") ? "steps" : "duration", "").where();
+    limits::require(steps, limits::kMaxSimulationSteps, "the simulation", "RK4 steps (steps, default duration / 1 ms)",
+                    "shorten 'duration' or give fewer 'steps'", stepsWhere);
+    options.steps = static_cast<int>(steps);
     if (options.steps < 1) root.at("steps", "").fail("expected at least one RK4 step");
     options.log_every = root.has("log_every") ? root.at("log_every", "").integer() : 10;
     if (options.log_every < 1) root.at("log_every", "").fail("expected a positive integer");
+    limits::require(std::ceil(steps / options.log_every), limits::kMaxOutputSamples, "simulation.csv", "rows (steps / log_every)",
+                    "shorten 'duration' or raise 'log_every'", stepsWhere);
     if (root.has("input") == root.has("controller")) root.fail("expected exactly one of 'input' (open-loop torques) or 'controller'");
     ControllerSpec spec;
     if (auto in = root.find("input")) {

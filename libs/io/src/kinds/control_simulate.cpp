@@ -10,6 +10,7 @@
 #include "common.hpp"
 #include "continuity_output.hpp"
 #include "kinds.hpp"
+#include "simulation_bounds.hpp"
 #include "design_common.hpp"
 #include "trajkit/control/decentralized_servo.hpp"
 #include "trajkit/control/force_control.hpp"
@@ -715,6 +716,8 @@ ProblemKind controlSimulateKind() {
     if (root.has("log_period")) root.at("log_period", "").fail("control.simulate logs at every control instant; log_period is not used");
     o.duration = root.has("duration") ? root.at("duration", "the simulated time in s").positive() : ref->duration();
     if (!(o.duration > 0)) rv.fail("the reference spans no time; give 'duration'");
+    // Before the designs that sample the reference at the control period (perturbation_lq).
+    requireBoundedRun(o, (root.has("duration") ? root.at("duration", "") : rv).where());
     readTorqueLimits(root.find("torque_limits"), n, o);
     o.dynamics = readDynamicsTerms(root.find("terms"));
     o.environment = env;

@@ -5,6 +5,7 @@
 #include "continuity_output.hpp"
 #include "trajkit/io/limits.hpp"
 #include "kinds.hpp"
+#include "simulation_bounds.hpp"
 #include "trajkit/core/error.hpp"
 #include "trajkit/sim/pd_gravity.hpp"
 #include "trajkit/sim/simulate.hpp"
@@ -84,11 +85,9 @@ SimulationOptions readOptions(const Value& root, const Robot& robot) {
   return o;
 }
 
-/// A run that cannot finish or whose log would fill the disk is bad input, found by `check`:
-/// controller calls duration/control_period, RK4 steps duration/step (also bounded by
-/// max_steps at run time), log rows duration/log_period.
-void requireBoundedRun(const Value& root, const SimulationOptions& o) {
-  const SourceLocation where = root.at("duration", "").where();
+}  // namespace
+
+void requireBoundedRun(const SimulationOptions& o, const SourceLocation& where) {
   const double calls = o.duration / o.control_period;
   limits::require(calls, limits::kMaxSimulationSteps, "the simulation", "controller calls (duration / control_period)",
                   "shorten 'duration' or lengthen 'control_period'", where);
@@ -99,8 +98,6 @@ void requireBoundedRun(const Value& root, const SimulationOptions& o) {
   limits::require(rows, limits::kMaxOutputSamples, "simulation.csv", "rows (duration / log_period)",
                   "shorten 'duration' or lengthen 'log_period'", where);
 }
-
-}  // namespace
 
 ProblemKind dynamicsSimulateKind() {
   ProblemKind kind;
@@ -117,7 +114,7 @@ ProblemKind dynamicsSimulateKind() {
     input.qd0 = initial.has("qd") ? initial.at("qd", "").angles(robot.dof()) : VecX::Zero(robot.dof());
     const ControllerFactory makeController = readInput(root.at("input", "{pd_gravity: {...}} or {torque: {...}}"), context, robot);
     const SimulationOptions options = readOptions(root, robot);
-    requireBoundedRun(root, options);
+    requireBoundedRun(options, root.at("duration", "").where());
     const bool quiet = context.quiet;
     return [robot, input, makeController, options, quiet](Output& out) {
       std::unique_ptr<Controller> controller = makeController();

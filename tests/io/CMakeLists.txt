@@ -7,3 +7,6 @@ endif()
 if(TARGET trajkit_collision)
   trajkit_add_test(urdf_geometry_tests SOURCES test_urdf_geometry.cpp LIBS trajkit::io_model trajkit::collision fcl LABELS io)
 endif()
+# The identification-data CSV reader of the io kinds (bounded resampling).
+trajkit_add_test(io_data_tests SOURCES test_measured_csv.cpp LIBS trajkit::io LABELS io)
+target_include_directories(io_data_tests PRIVATE ${PROJECT_SOURCE_DIR}/libs/io/src)

@@ -27,7 +27,8 @@ void expectLuenbergerStructure(const LuenbergerForm& f) {
     for (int j = 0; j < i; ++j) EXPECT_NEAR(Blue(i, j), 0.0, 1e-10);
   }
   // n == r (as many inputs as states) leaves no rows below: maxCoeff of an empty block is
-  // undefined (it read past the matrix; Eigen's assertion in the sanitizer build).
+  // undefined (Eigen reads a coefficient outside the block; its assertion fires in the
+  // sanitizer build).
   if (n > r) EXPECT_LT(f.Bt.bottomRows(n - r).cwiseAbs().maxCoeff(), 1e-10);
   for (int i = 0; i < r; ++i)
     for (int k = 0; k + 1 < f.d[static_cast<size_t>(i)]; ++k) {

@@ -10,9 +10,11 @@
 // Run: bench_dynamics --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <random>
+#include <vector>
 
 #include <kdl/chain.hpp>
 #include <kdl/chaindynparam.hpp>
@@ -146,6 +148,48 @@ void BM_kdl_mass(benchmark::State& st) {
     benchmark::DoNotOptimize(H.data.data());
   }
 }
+// ---- side by side: KDL / trajkit time ratio, interleaved ----
+// The rows above time each library in its own seconds-long run; on a shared or virtual machine
+// the speed drifts between runs (trajkit's rnea row measured 450-810 ns here within minutes).
+// These rows alternate blocks of 200 calls of each library, so both see the same machine, and
+// report the median over the blocks of t_KDL / t_trajkit (the counter `kdl_over_trajkit`).
+template <class A, class B>
+void interleavedRatio(benchmark::State& st, A trajkitCall, B kdlCall) {
+  using Clock = std::chrono::steady_clock;
+  constexpr int kBlock = 200;
+  std::vector<double> ratios;
+  for (auto _ : st) {
+    const auto t0 = Clock::now();
+    for (int k = 0; k < kBlock; ++k) trajkitCall();
+    const auto t1 = Clock::now();
+    for (int k = 0; k < kBlock; ++k) kdlCall();
+    const auto t2 = Clock::now();
+    ratios.push_back(std::chrono::duration<double>(t2 - t1).count() / std::chrono::duration<double>(t1 - t0).count());
+  }
+  std::sort(ratios.begin(), ratios.end());
+  st.counters["kdl_over_trajkit"] = ratios.empty() ? 0.0 : ratios[ratios.size() / 2];
+}
+void BM_ratio_rnea(benchmark::State& st) {
+  State s = makeState(1);
+  DynamicsWorkspace ws(robot());
+  VecX tau(6);
+  KDL::ChainIdSolver_RNE solver(chain(), kGravity);
+  KDL::Wrenches f(6, KDL::Wrench::Zero());
+  KDL::JntArray ktau(6);
+  interleavedRatio(
+      st, [&] { rnea(robot(), s.q, s.qd, s.qdd, ws, tau, kCompare); benchmark::DoNotOptimize(tau.data()); },
+      [&] { solver.CartToJnt(s.kq, s.kqd, s.kqdd, f, ktau); benchmark::DoNotOptimize(ktau.data.data()); });
+}
+void BM_ratio_crba(benchmark::State& st) {
+  State s = makeState(2);
+  DynamicsWorkspace ws(robot());
+  MatX H(6, 6);
+  KDL::ChainDynParam dyn(chain(), kGravity);
+  KDL::JntSpaceInertiaMatrix kH(6);
+  interleavedRatio(
+      st, [&] { crba(robot(), s.q, ws, H, kCompare); benchmark::DoNotOptimize(H.data()); },
+      [&] { dyn.JntToMass(s.kq, kH); benchmark::DoNotOptimize(kH.data.data()); });
+}
 // ---- forward dynamics ----
 void BM_trajkit_forward(benchmark::State& st) {
   State s = makeState(3);
@@ -251,6 +295,8 @@ BENCHMARK(BM_trajkit_rnea);
 BENCHMARK(BM_kdl_rnea);
 BENCHMARK(BM_trajkit_crba);
 BENCHMARK(BM_kdl_mass);
+BENCHMARK(BM_ratio_rnea)->Iterations(2000);
+BENCHMARK(BM_ratio_crba)->Iterations(2000);
 BENCHMARK(BM_trajkit_forward);
 BENCHMARK(BM_kdl_forward);
 BENCHMARK(BM_trajkit_rnea_actuators);

@@ -1,4 +1,5 @@
-# Executables export no symbols of their own but the MUMPS hook (cmake/executable_exports.map).
+# Executables export no symbols of their own but the MUMPS hook and replacements of the global
+# operator new/delete (cmake/executable_exports.map).
 #
 # Why: an executable exports its definitions of every weak symbol that a shared library it links
 # also defines, and the dynamic linker then binds the library's calls to the executable's copy.

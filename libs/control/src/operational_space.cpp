@@ -171,4 +171,8 @@ void OpspaceLaw::torque(const VecX& qd, const VecX& a, const VecX& b, double kv_
   if (singular_ && k > 0) tau.noalias() += (k * sd_a_) * (H_ * d_);
 }
 
+void OpspaceLaw::writeSignals(Eigen::Ref<VecX> out) const {
+  out << eta_, w_, singular_ ? 1.0 : 0.0;
+}
+
 }  // namespace trajkit

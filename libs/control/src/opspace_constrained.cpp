@@ -66,7 +66,8 @@ void OpspaceConstrained::compute(double t, const VecX& q, const VecX& qd, VecX& 
 
 std::vector<std::string> OpspaceConstrained::signalNames() const {
   std::vector<std::string> names = indexedNames("F", law_.task().dim());
-  for (const char* s : {"eta", "w", "singular", "impact"}) names.emplace_back(s);
+  for (std::string& s : OpspaceLaw::signalNames()) names.push_back(std::move(s));
+  names.emplace_back("impact");
   return names;
 }
 
@@ -74,7 +75,8 @@ void OpspaceConstrained::signals(VecX& out) const {
   const Eigen::Index m = F_.size();
   out.resize(m + 4);
   out.head(m) = F_;
-  out.tail(4) << law_.eta(), law_.measure(), law_.singular() ? 1.0 : 0.0, impact_ ? 1.0 : 0.0;
+  law_.writeSignals(out.segment(m, 3));
+  out(m + 3) = impact_ ? 1.0 : 0.0;
 }
 
 }  // namespace trajkit

@@ -21,7 +21,7 @@ void OpspaceFree::compute(double t, const VecX& q, const VecX& qd, VecX& tau) {
 
 void OpspaceFree::signals(VecX& out) const {
   out.resize(3);
-  out << law_.eta(), law_.measure(), law_.singular() ? 1.0 : 0.0;
+  law_.writeSignals(out);
 }
 
 }  // namespace trajkit

@@ -25,7 +25,7 @@ void OpspaceRedundant::compute(double t, const VecX& q, const VecX& qd, VecX& ta
 
 void OpspaceRedundant::signals(VecX& out) const {
   out.resize(3);
-  out << law_.eta(), law_.measure(), law_.singular() ? 1.0 : 0.0;
+  law_.writeSignals(out);
 }
 
 }  // namespace trajkit

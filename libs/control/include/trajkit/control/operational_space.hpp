@@ -23,6 +23,8 @@
 // beyond the boundary; once w > ε the full task law resumes.
 #include <Eigen/Cholesky>
 #include <Eigen/SVD>
+#include <string>
+#include <vector>
 
 #include "trajkit/control/force_control.hpp"
 #include "trajkit/control/reference.hpp"
@@ -95,6 +97,10 @@ class OpspaceLaw {
   double measure() const { return w_; }              ///< w(q) (6.128)
   bool singular() const { return singular_; }        ///< q ∈ D_ε
   double dt() const { return dt_; }                  ///< time since the previous evaluation (0 first)
+  /// The signals every operational-space controller logs, in this order: eta, w, singular.
+  static std::vector<std::string> signalNames() { return {"eta", "w", "singular"}; }
+  /// Their values after evaluate() into `out` (size 3): eta(), measure(), 1 inside D_ε else 0.
+  void writeSignals(Eigen::Ref<VecX> out) const;
 
  private:
   double measureAt(const VecX& q);

@@ -20,7 +20,7 @@ class OpspaceRedundant final : public Controller {
   void reset() override { law_.reset(); }
   void compute(double t, const VecX& q, const VecX& qd, VecX& tau) override;
   /// eta (6.91), w (6.128), singular (1 inside D_ε).
-  std::vector<std::string> signalNames() const override { return {"eta", "w", "singular"}; }
+  std::vector<std::string> signalNames() const override { return OpspaceLaw::signalNames(); }
   void signals(VecX& out) const override;
   const OpspaceLaw& law() const { return law_; }
 

@@ -20,5 +20,8 @@ configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/trajkitConfig.cmake.in
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/trajkitConfigVersion.cmake
                                  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/trajkitConfig.cmake ${PROJECT_BINARY_DIR}/trajkitConfigVersion.cmake
-              ${CMAKE_CURRENT_LIST_DIR}/executable_exports.map   # see TrajkitExports.cmake and README
         DESTINATION ${TRAJKIT_CMAKE_DIR})
+if(TRAJKIT_EXPORTS_MAP)  # see TrajkitExports.cmake and README, "Using trajkit from CMake"
+  install(FILES ${TRAJKIT_EXPORTS_MAP} DESTINATION ${TRAJKIT_CMAKE_DIR} RENAME executable_exports.map)
+  install(FILES ${TRAJKIT_EXPORTS_LIST} DESTINATION ${TRAJKIT_CMAKE_DIR} RENAME executable_exports.list)
+endif()

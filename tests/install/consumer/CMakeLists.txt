@@ -7,5 +7,6 @@ add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE trajkit::dynamics trajkit::io_model)
 # As README's "Using trajkit from CMake" advises: export nothing but the MUMPS hook.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  target_link_options(consumer PRIVATE LINKER:--version-script=${trajkit_DIR}/executable_exports.map)
+  target_link_options(consumer PRIVATE LINKER:--version-script=${trajkit_DIR}/executable_exports.map
+                      LINKER:--dynamic-list=${trajkit_DIR}/executable_exports.list)
 endif()

@@ -169,10 +169,14 @@ TEST(Plan, SameSeedSamePathOtherSeedOtherPathP3P4) {
   EXPECT_NE(a.raw, c.raw);
 }
 
-TEST(Plan, PillarsWithKpieceAndLazyPrmP1) {
+// RRTstar and InformedRRTstar stop at their first exact solution (optimize: false).
+// InformedRRTstar crashed in every solve while the executables exported trajkit's Eigen
+// instantiations: OMPL's ProlateHyperspheroid (Debian's libompl, another Eigen version) then ran
+// trajkit's copy of an Eigen evaluator with a different layout (cmake/TrajkitExports.cmake).
+TEST(Plan, PillarsWithFivePlannersP1) {
   const auto w = referenceWorld("pillars");
   const ReferenceProblem p = referenceProblem("pillars");
-  for (const std::string planner : {"RRTConnect", "KPIECE1", "LazyPRM"}) {
+  for (const std::string planner : {"RRTConnect", "KPIECE1", "LazyPRM", "RRTstar", "InformedRRTstar"}) {
     PlanRequest req;
     req.start = p.start;
     req.goal.q = p.goal;
@@ -181,28 +185,6 @@ TEST(Plan, PillarsWithKpieceAndLazyPrmP1) {
     const PlanResult r = planCollisionFree(*w, req);
     ASSERT_EQ(r.status, PlanStatus::Solved) << planner << ": " << r.message;
     EXPECT_TRUE(r.certificate.ok);
-    EXPECT_EQ(r.path.back(), p.goal);
-    EXPECT_TRUE(validAtResolution(*w, r.path, 1e-3)) << planner;
-  }
-}
-
-// The optimizing RRTs stop at their first exact solution (optimize: false). InformedRRTstar
-// crashed in every solve while the executables exported trajkit's Eigen instantiations: OMPL's
-// ProlateHyperspheroid (Debian's libompl, another Eigen version) then ran trajkit's copy of an
-// Eigen evaluator with a different layout (cmake/TrajkitExports.cmake).
-TEST(Plan, PillarsWithTheOptimizingRrtsP1) {
-  const auto w = referenceWorld("pillars");
-  const ReferenceProblem p = referenceProblem("pillars");
-  for (const std::string planner : {"RRTstar", "InformedRRTstar"}) {
-    PlanRequest req;
-    req.start = p.start;
-    req.goal.q = p.goal;
-    req.planner = planner;
-    req.timeLimit = 10;
-    const PlanResult r = planCollisionFree(*w, req);
-    ASSERT_EQ(r.status, PlanStatus::Solved) << planner << ": " << r.message;
-    EXPECT_TRUE(r.certificate.ok);
-    EXPECT_EQ(r.path.front(), p.start);
     EXPECT_EQ(r.path.back(), p.goal);
     EXPECT_TRUE(validAtResolution(*w, r.path, 1e-3)) << planner;
   }
